@@ -14,6 +14,7 @@ option(JOINTLOAD_WERROR "Treat compiler warnings as errors (CI turns this on)" O
 option(JOINTLOAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(JOINTLOAD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(JOINTLOAD_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(JOINTLOAD_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 # All dependencies come from Debian packages (scripts/install-deps.sh); nothing is downloaded here.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -31,6 +32,14 @@ target_compile_options(jointload_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${JOINTLOAD_WERROR}>:-Werror>)
 if(JOINTLOAD_SANITIZE)
   target_compile_options(jointload_warnings INTERFACE -fsanitize=address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(jointload_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(JOINTLOAD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "JOINTLOAD_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(jointload_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
                          -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(jointload_warnings INTERFACE -fsanitize=address,undefined)
 endif()
@@ -145,4 +154,8 @@ if(JOINTLOAD_BUILD_BENCH)
                           benchmark::benchmark jointload_warnings)
     set_target_properties(bench_${stem} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   endforeach()
+endif()
+
+if(JOINTLOAD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

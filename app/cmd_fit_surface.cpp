@@ -21,6 +21,7 @@ struct SurfaceArguments {
   std::string output;
   int degree = -1;
   std::string robust = "none";
+  bool quiet = false;
 };
 
 std::string surface_yaml(const kin::SurfaceFit& fit, const std::string& source) {
@@ -50,17 +51,8 @@ std::string surface_yaml(const kin::SurfaceFit& fit, const std::string& source) 
   return out.str();
 }
 
-void run_fit_surface(const SurfaceArguments& a) {
-  kin::FitOptions options;
-  if (a.degree >= 0) {
-    options.rule = kin::DegreeRule::Fixed;
-    options.degree = a.degree;
-  }
-  options.loss = kin::parse_robust_loss(a.robust);
-  const Table table = read_csv(a.points);
-  const kin::SurfaceFit fit = kin::fit_surface(table.numbers("x"), table.numbers("y"),
-                                               table.numbers("z"), options, a.points);
-  std::cout << "Surface fit of " << a.points << ": y = sum a_pq x^p z^q, degree " << fit.degree
+void print_surface_report(const kin::SurfaceFit& fit, const std::string& points) {
+  std::cout << "Surface fit of " << points << ": y = sum a_pq x^p z^q, degree " << fit.degree
             << ", sigma " << fit.sigma << ", r^2 " << fit.r2 << ", %R " << fit.percent_accuracy
             << ", " << fit.points << " points, " << fit.dof << " dof\n";
   if (fit.trials.size() > 1) {
@@ -75,22 +67,36 @@ void run_fit_surface(const SurfaceArguments& a) {
   for (std::size_t t = 0; t < fit.terms.size(); ++t)
     std::cout << "  a" << fit.terms[t].p << fit.terms[t].q << " = " << fit.coefficients[t] << "  ["
               << fit.ci95[t][0] << ", " << fit.ci95[t][1] << "]\n";
+}
+
+void run_fit_surface(const SurfaceArguments& a) {
+  kin::FitOptions options;
+  if (a.degree >= 0) {
+    options.rule = kin::DegreeRule::Fixed;
+    options.degree = a.degree;
+  }
+  options.loss = kin::parse_robust_loss(a.robust);
+  const Table table = read_csv(a.points);
+  const kin::SurfaceFit fit = kin::fit_surface(table.numbers("x"), table.numbers("y"),
+                                               table.numbers("z"), options, a.points);
+  if (!a.quiet) print_surface_report(fit, a.points);
   if (!a.output.empty()) {
     const std::string text = surface_yaml(fit, a.points);
     AtomicFile file(a.output);
     file.stream() << text;
     file.commit();
-    std::cout << "Wrote " << a.output << '\n';
+    if (!a.quiet) std::cout << "Wrote " << a.output << '\n';
   }
 }
 
 void setup(CLI::App& command) {
   auto args = std::make_shared<SurfaceArguments>();
-  command.add_option("points", args->points, "CSV of digitised points with columns x, y, z")
+  command.add_option("points", args->points, "CSV table of digitised points with columns x, y, z")
       ->required();
   command.add_option("--degree", args->degree, "fixed total degree (default: CHEPLS rule)");
   command.add_option("--robust", args->robust, "robust loss: none, huber:SCALE or cauchy:SCALE");
   command.add_option("-o,--output", args->output, "surface YAML to write");
+  command.add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   command.callback([args] { run_fit_surface(*args); });
 }
 

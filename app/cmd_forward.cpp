@@ -32,6 +32,7 @@ struct ForwardOptions {
   bool printed_profile = false;
   bool plots = false;
   int threads = 0;
+  bool quiet = false;
 };
 
 lowerlimb::ForwardCase build_case(const ForwardOptions& o) {
@@ -71,20 +72,23 @@ void run(const ForwardOptions& o) {
     const int threads =
         o.threads > 0 ? o.threads
                       : static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
-    const ForwardSweep sweep = run_sweep(c, threads, [](const SweepEntry& e, int done, int total) {
-      std::cerr << "forward sweep: " << done << "/" << total << " " << pulse_shape_name(e.shape)
-                << " A = " << format_number(e.amplitude_N)
-                << " N, t0 = " << format_number(e.duration_s) << " s: " << stop_name(e.summary.stop)
-                << " at t = " << format_number(e.summary.end_time_s) << " s, flexion "
-                << format_number(e.summary.min_flexion_deg) << " deg\n";
-    });
+    const ForwardSweep sweep =
+        run_sweep(c, threads, [&o](const SweepEntry& e, int done, int total) {
+          if (o.quiet) return;
+          std::cerr << "forward sweep: " << done << "/" << total << " " << pulse_shape_name(e.shape)
+                    << " A = " << format_number(e.amplitude_N)
+                    << " N, t0 = " << format_number(e.duration_s)
+                    << " s: " << stop_name(e.summary.stop)
+                    << " at t = " << format_number(e.summary.end_time_s) << " s, flexion "
+                    << format_number(e.summary.min_flexion_deg) << " deg\n";
+        });
     ensure_directory(out);
     report::write_sweep_csv((out / "sweep.csv").string(), sweep);
     report::RunReport run_report("jointload forward --sweep: the report's 30 pulse responses");
     run_report.add_input(c.source, "base case");
     run_report.add_output(out / "sweep.csv", "one row per pulse shape, amplitude and duration");
     run_report.write(out);
-    std::cout << (out / "sweep.csv").string() << '\n';
+    if (!o.quiet) std::cout << (out / "sweep.csv").string() << '\n';
     return;
   }
   const ForwardRun result = run_forward(c);
@@ -109,14 +113,18 @@ void run(const ForwardOptions& o) {
   run_report.add_output(out / "forward.sto", "the same table for OpenSim");
   run_report.add_output(out / "summary.yaml", "turning point, peaks, energy drift, iterations");
   run_report.write(out);
-  std::cout << (out / "forward.csv").string() << '\n';
+  if (!o.quiet) std::cout << (out / "forward.csv").string() << '\n';
 }
 
 void setup(CLI::App& command) {
   auto options = std::make_shared<ForwardOptions>();
   command.add_option("case", options->case_path,
                      "case YAML (default: the bundled data/forward/default_case.yaml)");
-  command.add_option("-o,--out", options->out_dir, "output folder")->required();
+  command
+      .add_option("-o,--output", options->out_dir,
+                  "output folder: forward.csv, forward.sto (OpenSim), summary.yaml, report.md; "
+                  "with --sweep sweep.csv")
+      ->required();
   command.add_option("--dt", options->dt, "time step, s (report: 1e-4)");
   command.add_option("--tolerance", options->tolerance,
                      "Newton relative increment tolerance (report: 1e-4 = 0.01 %)");
@@ -141,6 +149,8 @@ void setup(CLI::App& command) {
                    "also write the figures (PNG + SVG, with the numbers as CSV) into OUTDIR");
   command.add_option("--threads", options->threads, "sweep worker threads (default: up to 4)")
       ->check(CLI::NonNegativeNumber);
+  command.add_flag("-q,--quiet", options->quiet,
+                   "print nothing but warnings and errors (no sweep progress lines)");
   command.callback([options] { run(*options); });
 }
 

@@ -18,6 +18,7 @@ struct InverseOptions {
   int frames = 101;
   bool audit = false;
   bool plots = false;
+  bool quiet = false;
 };
 
 void run(const InverseOptions& o) {
@@ -38,6 +39,7 @@ void run(const InverseOptions& o) {
   output.thesis_reference = o.subject.empty() && o.parameters.empty();  // the bundled inputs
   output.command = "jointload inverse";
   studies::write_sample_outputs(study, o.output, output);
+  if (o.quiet) return;
   std::cout << "jointload inverse: " << loaded.subject.name << ", " << result.result.frames
             << " frames -> " << o.output << '\n';
 }
@@ -45,17 +47,23 @@ void run(const InverseOptions& o) {
 void setup(CLI::App& command) {
   auto options = std::make_shared<InverseOptions>();
   command.add_option("subject", options->subject,
-                     "subject YAML (default: the bundled sample normal subject)");
-  command.add_option("-o,--output", options->output, "output folder")->required();
+                     "subject YAML naming a registration table (CSV or OpenSim .mot/.sto) or a "
+                     "fitted-kinematics YAML (default: the bundled sample normal subject)");
+  command
+      .add_option("-o,--output", options->output,
+                  "output folder: loads.csv, loads.sto (OpenSim), summary.yaml, "
+                  "report.md")
+      ->required();
   command.add_option("--frames", options->frames, "time samples over t in [0, 1] (default 101)")
       ->check(CLI::Range(2, 1000000));
   command.add_flag("--audit", options->audit,
                    "also write audit_bodies.csv and audit_loads.csv (Newton-Euler check data)");
   command.add_flag("--plots,!--no-plots", options->plots,
-                   "also write Outten's Figures 3.4-3.12 (PNG + SVG + CSV of the numbers)");
+                   "also write Outten's Figures 3.4-3.12 (PNG and SVG, with the numbers as CSV)");
   command.add_option("--parameters", options->parameters,
                      "parameter YAML deep-merged over the bundled defaults (replaces the "
                      "subject's `parameters:`)");
+  command.add_flag("-q,--quiet", options->quiet, "print nothing but warnings and errors");
   command.callback([options] { run(*options); });
 }
 

@@ -1,6 +1,6 @@
-// `jointload stats`: every group-comparison test of studies/statistics.hpp on any CSV table, or the
+// `jointload stats`: every group-comparison test of stats/statistics.hpp on any CSV table, or the
 // t-tests from two groups' published summary statistics. Prints YAML on stdout (keys listed in
-// studies/group_comparison.hpp).
+// stats/group_comparison.hpp), or writes it to -o FILE.
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -10,6 +10,7 @@
 
 #include "app/command.hpp"
 #include "common/error.hpp"
+#include "common/output.hpp"
 #include "common/table.hpp"
 #include "stats/group_comparison.hpp"
 
@@ -21,7 +22,9 @@ struct StatsOptions {
   std::string group_column = "group";
   std::string value_column = "value";
   std::vector<std::string> summaries;
-  std::string significant_digits = "4";  // parsed here so a bad value is a one-line error
+  std::string significant_digits = "0";  // parsed here so a bad value is a one-line error
+  std::string output;                    // YAML file; empty = stdout
+  bool quiet = false;
 };
 
 struct NamedSummary {
@@ -78,6 +81,7 @@ void run_stats(const StatsOptions& options, bool columns_given) {
     const NamedSummary second = parse_summary(options.summaries[1]);
     const stats::SummaryComparison comparison =
         stats::compare_summaries(first.name, first.statistics, second.name, second.statistics);
+    stats::require_defined(comparison, "--summary");
     stats::write_yaml(report, comparison, "jointload stats: summary statistics", digits);
   } else {
     if (options.table.empty()) throw InputError("give TABLE.csv or --summary NAME:MEAN,SD,N twice");
@@ -85,19 +89,28 @@ void run_stats(const StatsOptions& options, bool columns_given) {
     const stats::NamedGroups groups =
         stats::group_table_values(table, options.group_column, options.value_column);
     const stats::GroupComparison comparison = stats::compare_groups(groups);
+    stats::require_defined(comparison, options.table);
     stats::write_yaml(report, comparison,
                       "jointload stats: " + options.table + ", groups from column '" +
                           options.group_column + "', values from column '" + options.value_column +
                           "'",
                       digits);
   }
-  std::cout << report.str() << std::flush;
+  if (options.output.empty()) {
+    std::cout << report.str() << std::flush;
+    return;
+  }
+  AtomicFile file(options.output);
+  file.stream() << report.str();
+  file.commit();
+  if (!options.quiet) std::cout << "Wrote " << options.output << '\n';
 }
 
 void setup_stats(CLI::App& command) {
   auto options = std::make_shared<StatsOptions>();
   command.add_option("table", options->table,
-                     "CSV table with a group column (text or numbers) and a value column");
+                     "CSV table (comma, semicolon or tab delimited) with a group column (text or "
+                     "numbers) and a value column");
   CLI::Option* group = command.add_option("--group-col", options->group_column,
                                           "column whose distinct values define the groups, in "
                                           "first-appearance order (default: group)");
@@ -111,14 +124,20 @@ void setup_stats(CLI::App& command) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   command.add_option("--digits", options->significant_digits,
-                     "significant digits of the printed numbers; 0: shortest exact (default: 4)");
+                     "significant digits of the numbers, 1-17; 0 (default): every digit, the "
+                     "shortest text that reads back to the same double");
+  command.add_option("-o,--output", options->output,
+                     "write the YAML report to this file instead of standard output");
+  command.add_flag("-q,--quiet", options->quiet, "with -o: print nothing but errors");
   command.footer(
       "Prints YAML: per group n, mean, sd (n - 1), min, q1, median, q3, max (type 7 quartiles);\n"
       "Levene (mean) and Brown-Forsythe (median) tests, one-way ANOVA and Kruskal-Wallis (tie\n"
-      "corrected) over all groups; with exactly two groups also Student and Welch t-tests with 95 "
-      "%\n"
-      "CIs of the first-minus-second mean difference and Mann-Whitney U (exact p without ties and\n"
-      "n < 50, else normal approximation with tie and continuity correction). p: two-sided.");
+      "corrected) over all groups; with exactly two groups also Student and Welch t-tests with\n"
+      "95 % CIs of the first-minus-second mean difference and Mann-Whitney U (exact p without\n"
+      "ties and n < 50, else normal approximation with tie and continuity correction).\n"
+      "p: two-sided.\n"
+      "A test that is undefined for the data (no spread, every value tied) is an error naming it\n"
+      "and the reason: no .nan or .inf is ever printed.");
   command.callback(
       [options, group, value]() { run_stats(*options, group->count() > 0 || value->count() > 0); });
 }

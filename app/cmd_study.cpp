@@ -43,7 +43,8 @@ void add_common(CLI::App& command, CommonOptions& o, bool threads) {
     command.add_option("--threads", o.threads,
                        "worker threads (default 0 = every core); results do not depend on it");
   command.add_flag("--plots,!--no-plots", o.plots, "write the figures (PNG + SVG; default on)");
-  command.add_flag("-q,--quiet", o.quiet, "no progress lines on stderr");
+  command.add_flag("-q,--quiet", o.quiet,
+                   "print nothing but warnings and errors (no progress lines)");
 }
 
 // true when `given` is empty (the bundled default is used) or names the same file as it.
@@ -103,6 +104,7 @@ void run_compare(const CompareOptions& o) {
   out.thesis_reference =
       is_bundled(o.input, studies::default_cohort_path()) && result.metric == "tf_axial_bw";
   studies::write_cohort_outputs(result, o.output, out);
+  if (o.quiet) return;
   std::cout << "jointload study compare: " << result.subjects.size() << " subjects in "
             << result.cohort.groups.size() << " groups, " << seconds_text(result.seconds) << " on "
             << result.threads << " thread" << (result.threads == 1 ? "" : "s") << " -> " << o.output
@@ -140,6 +142,7 @@ void run_rollback(const RollbackCliOptions& o) {
   out.plots = o.plots;
   out.thesis_reference = is_bundled(o.input, default_rollback_subject()) && o.parameters.empty();
   studies::write_rollback_outputs(result, o.output, out);
+  if (o.quiet) return;
   std::cout << "jointload study rollback: " << result.subject.name << ", " << result.cases.size()
             << " runs, " << seconds_text(result.seconds) << " on " << result.threads << " thread"
             << (result.threads == 1 ? "" : "s") << " -> " << o.output << '\n'
@@ -162,6 +165,7 @@ void run_sample(const SampleCliOptions& o) {
   out.thesis_reference =
       is_bundled(o.input, lowerlimb::default_subject_path()) && o.parameters.empty();
   studies::write_sample_outputs(study, o.output, out);
+  if (o.quiet) return;
   std::cout << "jointload study sample: " << study.subject.name << ", " << study.run.result.frames
             << " frames, " << seconds_text(study.seconds) << " -> " << o.output << '\n';
 }

@@ -1,7 +1,10 @@
 #include "common/output.hpp"
 
+#include <algorithm>
 #include <cassert>
+#include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -56,6 +59,58 @@ std::string format_number(double value) {
 
 namespace {
 
+std::string non_finite_text(double value) {
+  return std::isnan(value) ? "nan" : value > 0 ? "inf" : "-inf";
+}
+
+// Control characters (newline, tab, CR, DEL ...) become spaces: one header line stays one line.
+std::string one_line(const std::string& text) {
+  std::string out = text;
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || c == '\x7f') c = ' ';
+  return out;
+}
+
+// The storage name line: one line, never empty, and never read as a header key or as endheader
+// (OpenSim takes the first line as a key when its first word is one).
+std::string storage_name_line(const std::string& name) {
+  std::string line = one_line(name);
+  const std::size_t first = line.find_first_not_of(' ');
+  if (first == std::string::npos) return "jointload";
+  line.erase(0, first);
+  std::string key = line.substr(0, line.find_first_of(" ="));
+  for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  static const char* const kKeys[] = {"name",
+                                      "nr",
+                                      "nrows",
+                                      "datarows",
+                                      "nc",
+                                      "ncolumns",
+                                      "datacolumns",
+                                      "version",
+                                      "indegrees",
+                                      "units",
+                                      "angles",
+                                      "endheader",
+                                      "range",
+                                      "wrap",
+                                      "event",
+                                      "enforce_loops",
+                                      "enforce_constraints",
+                                      "calc_derivatives"};
+  bool is_key = key.rfind('#', 0) == 0;
+  for (const char* k : kKeys) is_key = is_key || key == k;
+  return is_key ? "jointload " + line : line;
+}
+
+// A column label: OpenSim separates labels at spaces and tabs, so those (and control characters)
+// become underscores.
+std::string storage_label(const std::string& text) {
+  std::string out = one_line(text);
+  std::replace(out.begin(), out.end(), ' ', '_');
+  return out;
+}
+
 void write_rows(std::ostream& out, const NumericTable& table, char delimiter) {
   for (std::size_t c = 0; c < table.columns.size(); ++c)
     out << (c ? std::string(1, delimiter) : "") << table.columns[c];
@@ -69,6 +124,30 @@ void write_rows(std::ostream& out, const NumericTable& table, char delimiter) {
 
 }  // namespace
 
+void require_finite(const NumericTable& table, const std::string& what,
+                    const std::vector<std::string>& nan_columns) {
+  std::vector<bool> may_be_nan(table.columns.size(), false);
+  for (std::size_t c = 0; c < table.columns.size(); ++c)
+    may_be_nan[c] =
+        std::find(nan_columns.begin(), nan_columns.end(), table.columns[c]) != nan_columns.end();
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const std::vector<double>& row = table.rows[r];
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      if (std::isfinite(row[c]) || (may_be_nan[c] && std::isnan(row[c]))) continue;
+      std::string where = what + ": row " + std::to_string(r + 1);
+      if (c > 0 && std::isfinite(row[0]))
+        where += " (" + table.columns[0] + " = " + format_number(row[0]) + ")";
+      throw NumericalError(where + ", '" + table.columns[c] + "': " + non_finite_text(row[c]) +
+                           " is not finite");
+    }
+  }
+}
+
+void require_finite(double value, const std::string& what) {
+  if (!std::isfinite(value))
+    throw NumericalError(what + ": " + non_finite_text(value) + " is not finite");
+}
+
 void write_csv(const std::filesystem::path& path, const NumericTable& table) {
   AtomicFile file(path);
   write_rows(file.stream(), table, ',');
@@ -79,11 +158,12 @@ void write_sto(const std::filesystem::path& path, const NumericTable& table,
                const std::string& name, const std::string& time_column, bool in_degrees) {
   NumericTable renamed = table;
   for (auto& column : renamed.columns)
-    if (column == time_column) column = "time";
+    column = column == time_column ? "time" : storage_label(column);
   AtomicFile file(path);
   auto& out = file.stream();
-  out << name << "\nversion=1\nnRows=" << table.rows.size() << "\nnColumns=" << table.columns.size()
-      << "\ninDegrees=" << (in_degrees ? "yes" : "no") << "\nendheader\n";
+  out << storage_name_line(name) << "\nversion=1\nnRows=" << table.rows.size()
+      << "\nnColumns=" << table.columns.size() << "\ninDegrees=" << (in_degrees ? "yes" : "no")
+      << "\nendheader\n";
   write_rows(out, renamed, '\t');
   file.commit();
 }

@@ -39,8 +39,21 @@ std::string format_number(double value);
 
 void write_csv(const std::filesystem::path& path, const NumericTable& table);
 
+// Throws NumericalError at the first NaN or infinity in `table` outside `nan_columns` (columns
+// whose documentation says NaN means "not defined here"), naming `what`, the 1-based row, the first
+// column's value in that row (the time or angle it belongs to), the column (the quantity) and the
+// value: "loads: row 12 (t_s = 0.11), 'quadriceps_bw': inf is not finite". Writers of result files
+// call it before writing, so a non-finite number never reaches a file silently.
+void require_finite(const NumericTable& table, const std::string& what,
+                    const std::vector<std::string>& nan_columns = {});
+// Same for one named value ("fit: 'femur_pos_x_mm' coefficient 2: nan is not finite").
+void require_finite(double value, const std::string& what);
+
 // OpenSim storage file (.sto / .mot): header block ending in "endheader", then tab-separated
-// columns. OpenSim expects the first column to be time, named "time".
+// columns. OpenSim expects the first column to be time, named "time". No text can split the header
+// or add a line to it: the name line has every control character (newline, tab, CR ...) replaced by
+// a space and is prefixed with "jointload " when it would read as a header key; column labels have
+// spaces and control characters replaced by underscores (OpenSim splits labels at blanks).
 void write_sto(const std::filesystem::path& path, const NumericTable& table,
                const std::string& name, const std::string& time_column, bool in_degrees);
 

@@ -719,7 +719,7 @@ C3dContents parse_c3d(const std::string& bytes, const std::string& source,
 }
 
 C3dContents read_c3d_file(const std::string& path, const C3dReadOptions& options) {
-  return parse_c3d(read_text_file(path), path, options);
+  return parse_c3d(read_binary_file(path), path, options);
 }
 
 MotionCaptureTrial read_c3d(const std::string& path, const C3dReadOptions& options) {

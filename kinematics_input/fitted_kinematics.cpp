@@ -169,8 +169,9 @@ FittedKinematics FittedKinematics::from_fitted_yaml(const std::string& path,
 FittedKinematics FittedKinematics::from_subject(const Subject& subject, const FitOptions& options) {
   if (!subject.fitted_path.empty())
     return from_fitted_yaml(subject.fitted_path, subject.max_flexion_deg);
-  return from_registration(read_kinematics_table(subject.registration_path),
-                           subject.max_flexion_deg, options);
+  return from_registration(
+      read_kinematics_table(subject.registration_path, 3, nullptr, subject.side),
+      subject.max_flexion_deg, options);
 }
 
 ChannelState FittedKinematics::flexion(double t) const {

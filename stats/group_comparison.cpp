@@ -1,7 +1,9 @@
 #include "stats/group_comparison.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 
 #include "common/error.hpp"
@@ -13,9 +15,46 @@ namespace {
 
 constexpr std::size_t kMinimumGroupSize = 2;
 
+constexpr const char* kOverflow = "a result overflowed (values too large for double arithmetic)";
+
+bool finite(std::initializer_list<double> values) {
+  for (const double v : values)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+bool defined(const TTest& t) {
+  return finite({t.mean_difference, t.t, t.df, t.p, t.ci_low, t.ci_high});
+}
+bool defined(const FTest& f) { return finite({f.f, f.df_between, f.df_within, f.p}); }
+
+// "A, B: reason; C: reason" with tests of one reason together, in first-appearance order.
+std::string undefined_text(const std::vector<UndefinedTest>& tests) {
+  std::vector<std::pair<std::string, std::string>> by_reason;  // reason, tests
+  for (const UndefinedTest& u : tests) {
+    auto it = std::find_if(by_reason.begin(), by_reason.end(),
+                           [&](const auto& entry) { return entry.first == u.reason; });
+    if (it == by_reason.end())
+      by_reason.emplace_back(u.reason, u.test);
+    else
+      it->second += ", " + u.test;
+  }
+  std::string out;
+  for (const auto& [reason, names] : by_reason)
+    out += (out.empty() ? "" : "; ") + names + ": " + reason;
+  return out;
+}
+
+void throw_undefined(const std::vector<UndefinedTest>& tests, const std::string& source) {
+  if (tests.empty()) return;
+  throw InputError((source.empty() ? std::string() : location(source)) +
+                   "undefined for these data, so no report is written: " + undefined_text(tests));
+}
+
 std::string format_value(double value, int significant_digits) {
-  if (std::isnan(value)) return ".nan";
-  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
+  if (!std::isfinite(value))  // require_defined() runs first; this is the last guard
+    throw NumericalError("stats report: " + std::string(std::isnan(value) ? "nan" : "inf") +
+                         " would be written");
   if (value == 0.0) return "0";
   if (significant_digits == 0) return format_number(value);
   char buffer[64];
@@ -82,6 +121,52 @@ class YamlWriter {
 };
 
 }  // namespace
+
+std::vector<UndefinedTest> undefined_tests(const GroupComparison& c) {
+  std::vector<UndefinedTest> out;
+  bool no_spread = true, all_tied = true;
+  for (const Descriptive& d : c.groups) {
+    no_spread = no_spread && d.sd == 0.0;
+    all_tied = all_tied && d.min == d.max && d.min == c.groups.front().min;
+    if (!finite({d.mean, d.sd, d.min, d.q1, d.median, d.q3, d.max}))
+      out.push_back({"descriptive statistics", kOverflow});
+  }
+  const char* spread = "no group has any spread (sd 0)";
+  const char* tied = "every value is tied";
+  const char* deviations = "the absolute deviations do not vary within any group";
+  if (!defined(c.levene_mean)) out.push_back({"Levene (mean)", no_spread ? spread : deviations});
+  if (!defined(c.levene_median))
+    out.push_back({"Levene (median)", no_spread ? spread : deviations});
+  if (!defined(c.anova)) out.push_back({"ANOVA", no_spread ? spread : kOverflow});
+  if (!finite({c.kruskal.h, c.kruskal.df, c.kruskal.p}))
+    out.push_back({"Kruskal-Wallis", all_tied ? tied : kOverflow});
+  if (c.two_groups) {
+    const TwoGroupTests& t = *c.two_groups;
+    if (!defined(t.student)) out.push_back({"Student t-test", no_spread ? spread : kOverflow});
+    if (!defined(t.welch)) out.push_back({"Welch t-test", no_spread ? spread : kOverflow});
+    const MannWhitney& m = t.mann_whitney;
+    if (!finite({m.u, m.z, m.p, m.p_normal}))
+      out.push_back({"Mann-Whitney U", all_tied ? tied : kOverflow});
+  }
+  return out;
+}
+
+std::vector<UndefinedTest> undefined_tests(const SummaryComparison& c) {
+  std::vector<UndefinedTest> out;
+  const char* reason =
+      c.first.sd == 0.0 && c.second.sd == 0.0 ? "both groups have sd 0" : kOverflow;
+  if (!defined(c.student)) out.push_back({"Student t-test", reason});
+  if (!defined(c.welch)) out.push_back({"Welch t-test", reason});
+  return out;
+}
+
+void require_defined(const GroupComparison& c, const std::string& source) {
+  throw_undefined(undefined_tests(c), source);
+}
+
+void require_defined(const SummaryComparison& c, const std::string& source) {
+  throw_undefined(undefined_tests(c), source);
+}
 
 NamedGroups group_table_values(const Table& table, const std::string& group_column,
                                const std::string& value_column) {
@@ -168,6 +253,7 @@ SummaryComparison compare_summaries(const std::string& first_name, const Summary
 
 void write_yaml(std::ostream& out, const GroupComparison& c, const std::string& heading,
                 int significant_digits) {
+  require_defined(c, "");
   YamlWriter yaml(out, significant_digits);
   yaml.comment(heading);
   yaml.comment("sd: n - 1 divisor; quartiles: linear interpolation (type 7); p: two-sided");
@@ -213,6 +299,7 @@ void write_yaml(std::ostream& out, const GroupComparison& c, const std::string& 
 
 void write_yaml(std::ostream& out, const SummaryComparison& c, const std::string& heading,
                 int significant_digits) {
+  require_defined(c, "");
   YamlWriter yaml(out, significant_digits);
   yaml.comment(heading);
   yaml.comment("from summary statistics (mean, sd with n - 1 divisor, n); p: two-sided");

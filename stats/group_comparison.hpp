@@ -7,7 +7,17 @@
 // confidence intervals and Mann-Whitney U only when there are exactly two groups (first minus
 // second, in the order given). Every group needs at least 2 values.
 //
-// YAML keys (numbers with the requested significant digits; NaN as .nan, infinities as .inf):
+// Undefined tests: data can make a test's statistic 0/0 or x/0 (statistics.hpp: NaN or an infinite
+// statistic). Such a test is undefined for those data, and its numbers are never written:
+// undefined_tests() lists each with the reason, require_defined() throws one InputError line naming
+// them all, and write_yaml() calls require_defined() first, so a report never holds .nan or .inf.
+// Per test: Levene (mean and median) is undefined when the absolute deviations do not vary within
+// any group; one-way ANOVA and the Student and Welch t-tests when no group has any spread (sd 0;
+// Welch's degrees of freedom are then 0/0 even when the means differ); Kruskal-Wallis and
+// Mann-Whitney U when every value is tied. A value that overflows (data near the double range) is
+// reported the same way. Descriptive statistics are always defined for n >= 2 finite values.
+//
+// YAML keys (numbers with the requested significant digits, default every digit):
 //   groups: {"NAME": {n, mean, sd, min, q1, median, q3, max}, ...}   (in the order given)
 //   levene_mean_f, levene_mean_p, levene_median_f, levene_median_p, levene_df_between,
 //   levene_df_within, anova_f, anova_df_between, anova_df_within, anova_p, kruskal_h, kruskal_df,
@@ -71,6 +81,17 @@ struct SummaryComparison {
 SummaryComparison compare_summaries(const std::string& first_name, const SummaryStatistics& first,
                                     const std::string& second_name,
                                     const SummaryStatistics& second);
+
+struct UndefinedTest {
+  std::string test;    // e.g. "Welch t-test"
+  std::string reason;  // e.g. "no group has any spread (sd 0)"
+};
+std::vector<UndefinedTest> undefined_tests(const GroupComparison& comparison);
+std::vector<UndefinedTest> undefined_tests(const SummaryComparison& comparison);
+// Throws InputError "SOURCE: TEST, TEST: REASON; ...: undefined for these data" when any test is
+// undefined (`source` may be empty).
+void require_defined(const GroupComparison& comparison, const std::string& source);
+void require_defined(const SummaryComparison& comparison, const std::string& source);
 
 // `heading` is written as a leading '#' comment (may be empty). significant_digits in 1..17, or 0
 // for the shortest text that reads back to the same double.

@@ -127,10 +127,16 @@ Cohort read_cohort(const std::string& path) {
                        "expected a non-empty list of subject YAML files");
     for (const YAML::Node& item : list) {
       const std::string file = resolve(folder, scalar_text(path, item, field));
-      if (!fs::is_regular_file(file))
+      // error_code overloads: a name the file system refuses (too long, say) is a missing file.
+      std::error_code error;
+      if (!fs::is_regular_file(file, error))
         throw InputError(location(path, line_of(item), field) + "subject file '" + file +
                          "' does not exist");
-      if (!seen_files.insert(fs::weakly_canonical(file).string()).second)
+      const fs::path canonical = fs::weakly_canonical(file, error);
+      if (error)
+        throw InputError(location(path, line_of(item), field) + "subject file '" + file +
+                         "' cannot be resolved: " + error.message());
+      if (!seen_files.insert(canonical.string()).second)
         throw InputError(location(path, line_of(item), field) + "subject file '" + file +
                          "' is listed twice");
       group.subject_files.push_back(file);

@@ -59,7 +59,7 @@ TEST_F(TrialCli, DescribesTheGaitTrial) {
 }
 
 TEST_F(TrialCli, TruncatedC3dIsOneLine) {
-  const std::string bytes = read_text_file(kTrials + "jw_ngait_og3.c3d");
+  const std::string bytes = read_binary_file(kTrials + "jw_ngait_og3.c3d");
   const auto cut = write("cut.c3d", bytes.substr(0, 20000));
   expect_one_line_error(cut.string(), "cut.c3d: 'data section': file truncated");
   expect_one_line_error((dir_ / "none.xyz").string(), "none.xyz");

@@ -471,5 +471,52 @@ TEST(GroupComparison, SummaryReportHasOnlyTTests) {
   EXPECT_THROW(compare_summaries("x", {1, 1, 3}, "x", {2, 1, 3}), InputError);
 }
 
+// Issue 16: data that leave a test undefined give an error naming the test and the reason; a
+// report never holds .nan or .inf.
+std::string undefined_message(const GroupComparison& c) {
+  try {
+    require_defined(c, "g.csv");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(GroupComparison, AllEqualGroupsAreUndefinedNotNaN) {
+  const GroupComparison equal = compare_groups({{"a", "b"}, {{1, 1}, {1, 1}}});
+  EXPECT_EQ(undefined_tests(equal).size(), 7u);
+  EXPECT_EQ(undefined_message(equal),
+            "g.csv: undefined for these data, so no report is written: Levene (mean), Levene "
+            "(median), ANOVA, Student t-test, Welch t-test: no group has any spread (sd 0); "
+            "Kruskal-Wallis, Mann-Whitney U: every value is tied");
+  std::ostringstream out;
+  EXPECT_THROW(write_yaml(out, equal, "", 0), InputError);
+  EXPECT_EQ(out.str().find("nan"), std::string::npos);
+}
+
+TEST(GroupComparison, ZeroSpreadWithDifferentMeansLeavesRankTestsDefined) {
+  const GroupComparison c = compare_groups({{"a", "b"}, {{1, 1}, {2, 2}}});
+  std::vector<std::string> names;
+  for (const UndefinedTest& u : undefined_tests(c)) names.push_back(u.test);
+  EXPECT_EQ(names, (std::vector<std::string>{"Levene (mean)", "Levene (median)", "ANOVA",
+                                             "Student t-test", "Welch t-test"}));
+  // One constant group next to a varying one: everything is defined and written.
+  const GroupComparison fine = compare_groups({{"a", "b"}, {{1, 1}, {1, 2, 3}}});
+  EXPECT_TRUE(undefined_tests(fine).empty());
+  std::ostringstream out;
+  write_yaml(out, fine, "", 0);
+  EXPECT_EQ(out.str().find(".nan"), std::string::npos);
+  EXPECT_EQ(out.str().find(".inf"), std::string::npos);
+}
+
+TEST(GroupComparison, SummariesWithZeroSdAreUndefined) {
+  const SummaryComparison c = compare_summaries("a", {1, 0, 5}, "b", {2, 0, 5});
+  ASSERT_EQ(undefined_tests(c).size(), 2u);
+  EXPECT_EQ(undefined_tests(c)[1].reason, "both groups have sd 0");
+  std::ostringstream out;
+  EXPECT_THROW(write_yaml(out, c, "", 0), InputError);
+  EXPECT_NO_THROW(require_defined(compare_summaries("a", {1, 0, 5}, "b", {2, 1, 5}), ""));
+}
+
 }  // namespace
 }  // namespace jointload::stats

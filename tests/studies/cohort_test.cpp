@@ -89,6 +89,12 @@ TEST_F(CohortFile, ErrorsNameTheFileLineAndField) {
                 .find("'flexion_range_deg'"),
             std::string::npos);
   EXPECT_NE(error_of("name: m\ngroups: [a1.yaml]\n").find("expected a mapping"), std::string::npos);
+  // A name longer than the file system allows (found by fuzz_cohort) is a missing file, not a
+  // crash.
+  const std::string long_name(300, 'x');
+  EXPECT_NE(error_of("name: m\ngroups: {a: [a1.yaml, " + long_name + "], b: [b1.yaml, b2.yaml]}\n")
+                .find("does not exist"),
+            std::string::npos);
   EXPECT_NE(error_of("name: [m\n").find("not valid YAML"), std::string::npos);
 }
 

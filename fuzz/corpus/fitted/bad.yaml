@@ -1,0 +1,2 @@
+format: jointload-fitted-kinematics-1
+channels: {}

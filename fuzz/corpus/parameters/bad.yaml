@@ -1,0 +1,1 @@
+paramters: [1, 2

@@ -1,0 +1,1 @@
+thigh: {mass_kg: 1e308}

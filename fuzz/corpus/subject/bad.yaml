@@ -1,0 +1,3 @@
+name: x
+side: up
+body_weight_N: -1

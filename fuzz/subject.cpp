@@ -1,0 +1,9 @@
+// Subject YAML (kinematics_input/subject.hpp).
+#include "kinematics_input/subject.hpp"
+#include "fuzz/fuzz_input.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return jointload::fuzz::run_parser(data, size, [](const std::string& text) {
+    jointload::kin::parse_subject(text, "fuzz.yaml", "/nonexistent");
+  });
+}
