@@ -20,6 +20,19 @@ void add_wrench(Target&& rows, BodyId body, double sign, const Vector3& force,
   rows.template segment<3>(6 * body.index + 3) += sign * moment;
 }
 
+// Adds speed r's share from one body's rows first .. first + kRows - 1 (kRows = 3: the body's
+// force rows only, as a translation has w_r = 0) to F_r, F*_r and row r of A.
+template <int kRows>
+void add_generalized_forces(Data& data, int r, int first, int unknown_count) {
+  const Eigen::Matrix<double, kRows, 1> twist =
+      data.partial_twist.row(r).template segment<kRows>(first).transpose();
+  data.generalized_active_known(r) += twist.dot(data.known_wrench.template segment<kRows>(first));
+  data.generalized_inertia(r) += twist.dot(data.inertia_wrench.template segment<kRows>(first));
+  for (int k = 0; k < unknown_count; ++k)
+    data.system_matrix(r, k) +=
+        twist.dot(data.unknown_wrench.col(k).template segment<kRows>(first));
+}
+
 }  // namespace
 
 void set_body_motion(const Model& model, Data& data, BodyId body, const BodyMotion& motion) {
@@ -159,10 +172,22 @@ void assemble(const Model& model, Data& data) {
     }
   }
 
-  // F_r = sum v_r . R + w_r . T, F*_r likewise, A x = b.
-  data.generalized_active_known.noalias() = data.partial_twist * data.known_wrench;
-  data.generalized_inertia.noalias() = data.partial_twist * data.inertia_wrench;
-  data.system_matrix.noalias() = data.partial_twist * data.unknown_wrench;
+  // F_r = sum over the bodies u_r moves of v_r . R + w_r . T, F*_r likewise, A x = b. Only the
+  // (speed, body) blocks that are not zero by construction are multiplied: a speed moves few of
+  // the bodies, and a translation has w_r = 0 (bench/kane_frame.cpp: a third of the dense
+  // product's time).
+  data.generalized_active_known.setZero(speed_count);
+  data.generalized_inertia.setZero(speed_count);
+  data.system_matrix.setZero(speed_count, unknown_count);
+  for (int r = 0; r < speed_count; ++r) {
+    const Speed& speed = model.speed(SpeedId{r});
+    for (const BodyId body : speed.bodies) {
+      if (speed.kind == SpeedKind::Rotation)
+        add_generalized_forces<6>(data, r, 6 * body.index, unknown_count);
+      else
+        add_generalized_forces<3>(data, r, 6 * body.index, unknown_count);
+    }
+  }
   data.system_rhs = -(data.generalized_active_known + data.generalized_inertia);
 }
 

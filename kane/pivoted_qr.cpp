@@ -8,8 +8,7 @@ namespace jointload::kane {
 namespace {
 
 // The kernels work on the raw column-major storage (column j of qr starts at qr + j * rows), so
-// every inner loop is a contiguous dot product or axpy the compiler vectorizes. kRows / kCols > 0
-// fix the size at compile time (the engine's common 12 x 12 case); 0 takes the runtime size.
+// every inner loop is a contiguous dot product or axpy the compiler vectorizes.
 
 // Four independent partial sums: a single running sum is one long chain of dependent additions
 // (the compiler may not reorder them), which dominated the factorization's time.
@@ -26,11 +25,8 @@ namespace {
   return (s0 + s2) + (s1 + s3);
 }
 
-template <int kRows, int kCols>
-void factorize(double* qr, int runtime_rows, int runtime_cols, double rank_tolerance,
-               double* tau_out, int* permutation, int& rank) {
-  const int rows = kRows > 0 ? kRows : runtime_rows;
-  const int cols = kCols > 0 ? kCols : runtime_cols;
+void factorize(double* qr, int rows, int cols, double rank_tolerance, double* tau_out,
+               int* permutation, int& rank) {
   const int steps = std::min(rows, cols);
   // Squared norms of the columns below the current row, and their values when last computed
   // exactly (downdating loses accuracy once a column has mostly been eliminated).
@@ -101,11 +97,8 @@ void factorize(double* qr, int runtime_rows, int runtime_cols, double rank_toler
   }
 }
 
-template <int kRows, int kCols>
-void solve_factorized(const double* qr, int runtime_rows, int runtime_cols, const double* tau,
+void solve_factorized(const double* qr, int rows, int cols, const double* tau,
                       const int* permutation, int rank, double* work, double* x) {
-  const int rows = kRows > 0 ? kRows : runtime_rows;
-  const int cols = kCols > 0 ? kCols : runtime_cols;
   const int steps = std::min(rows, cols);
   for (int k = 0; k < steps; ++k) {  // work = Q^T b
     if (tau[k] == 0.0) continue;
@@ -134,13 +127,8 @@ void compute_pivoted_qr(const SystemMatrix& a, double rank_tolerance, PivotedQr&
   const int cols = static_cast<int>(a.cols());
   out.qr = a;
   out.tau.setZero(std::min(rows, cols));
-  if (rows == 12 && cols == 12) {
-    factorize<12, 12>(out.qr.data(), rows, cols, rank_tolerance, out.tau.data(),
-                      out.permutation.data(), out.rank);
-  } else {
-    factorize<0, 0>(out.qr.data(), rows, cols, rank_tolerance, out.tau.data(),
-                    out.permutation.data(), out.rank);
-  }
+  factorize(out.qr.data(), rows, cols, rank_tolerance, out.tau.data(), out.permutation.data(),
+            out.rank);
 }
 
 void solve_pivoted_qr(const PivotedQr& qr, const SpeedVector& b, SpeedVector& work,
@@ -149,13 +137,8 @@ void solve_pivoted_qr(const PivotedQr& qr, const SpeedVector& b, SpeedVector& wo
   const int cols = static_cast<int>(qr.qr.cols());
   work = b;
   x.resize(cols);
-  if (rows == 12 && cols == 12) {
-    solve_factorized<12, 12>(qr.qr.data(), rows, cols, qr.tau.data(), qr.permutation.data(),
-                             qr.rank, work.data(), x.data());
-  } else {
-    solve_factorized<0, 0>(qr.qr.data(), rows, cols, qr.tau.data(), qr.permutation.data(), qr.rank,
-                           work.data(), x.data());
-  }
+  solve_factorized(qr.qr.data(), rows, cols, qr.tau.data(), qr.permutation.data(), qr.rank,
+                   work.data(), x.data());
 }
 
 }  // namespace jointload::kane

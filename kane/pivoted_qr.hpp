@@ -1,7 +1,8 @@
 #pragma once
 // Column-pivoted Householder QR of a small matrix (A P = Q R), the rank-revealing factorization
-// behind kane::solve. Hand-written for the engine's fixed maximum sizes: allocation-free and about
-// twice as fast as Eigen::ColPivHouseholderQR on 12 x 12 (bench/kane_frame.cpp). Same algorithm
+// behind kane::solve. Hand-written for the engine's fixed maximum sizes: allocation-free, and kept
+// because it is faster than Eigen::ColPivHouseholderQR on the same bounded-size matrices
+// (bench/kane_solvers.cpp: about 2x on the Outten 12 x 12, 1.8x on 24 x 24). Same algorithm
 // as LAPACK dgeqp3 without blocking: at step k the remaining column of largest norm is pivoted
 // in, so |R_00| >= |R_11| >= ... and a pivot below tolerance * |R_00| marks the numerical rank.
 #include <array>

@@ -8,6 +8,7 @@
 #include <Eigen/SVD>
 
 #include "kane/assembly.hpp"
+#include "kane/full_pivot_lu.hpp"
 
 namespace jointload::kane {
 namespace {
@@ -35,91 +36,6 @@ std::bitset<kMaxUnknowns> null_space_support(const Data& data, int rank, int unk
     }
   }
   return support;
-}
-
-// Gaussian elimination with complete pivoting, P A Q = L U, of a square A, then x = Q U^-1 L^-1
-// P b. Allocation-free (fixed maximum sizes on the stack). The pivot of step k is the largest
-// remaining entry, so |U_00| = max |a_ij| <= sigma_max, and 1 / U_(n-1)(n-1) is an entry of
-// A^-1, so |U_(n-1)(n-1)| >= sigma_min: |U_00| / |U_(n-1)(n-1)| is a lower bound of the 2-norm
-// condition number, like the QR's. Returns false (and leaves x alone) when a pivot is at or below
-// rank_tolerance * |U_00|: the caller then falls back to the rank-revealing QR.
-bool solve_full_pivot_lu(const SystemMatrix& a, const SpeedVector& b, double rank_tolerance,
-                         UnknownVector& x, double& condition_estimate) {
-  const int n = static_cast<int>(a.rows());
-  SystemMatrix lu = a;
-  std::array<int, kMaxUnknowns> row_swap{};
-  std::array<int, kMaxUnknowns> column_swap{};
-  // Pivot search over the whole matrix for step 0; later steps reuse the maximum found while
-  // updating the trailing block.
-  int pivot_row = 0;
-  int pivot_column = 0;
-  double pivot_magnitude = -1.0;
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      const double magnitude = std::abs(lu(i, j));
-      if (magnitude > pivot_magnitude) {
-        pivot_magnitude = magnitude;
-        pivot_row = i;
-        pivot_column = j;
-      }
-    }
-  }
-  double largest_pivot = pivot_magnitude;
-  if (!(largest_pivot > 0.0)) return false;
-  for (int k = 0; k < n; ++k) {
-    if (!(pivot_magnitude > rank_tolerance * largest_pivot)) return false;
-    row_swap[k] = pivot_row;
-    column_swap[k] = pivot_column;
-    if (pivot_row != k) lu.row(k).swap(lu.row(pivot_row));
-    if (pivot_column != k) lu.col(k).swap(lu.col(pivot_column));
-    const int below = n - k - 1;
-    if (below == 0) {
-      condition_estimate = largest_pivot / pivot_magnitude;
-      break;
-    }
-    double* const multipliers = &lu(k + 1, k);
-    const double inverse_pivot = 1.0 / lu(k, k);
-    for (int i = 0; i < below; ++i) multipliers[i] *= inverse_pivot;
-    // Rank-1 update of the trailing block; the column holding the next pivot is found from the
-    // column maxima (branch-free), its row once at the end.
-    pivot_magnitude = -1.0;
-    for (int j = k + 1; j < n; ++j) {
-      double* const column = &lu(k + 1, j);
-      const double factor = lu(k, j);
-      double column_max = 0.0;
-      for (int i = 0; i < below; ++i) {
-        column[i] -= factor * multipliers[i];
-        column_max = std::max(column_max, std::abs(column[i]));
-      }
-      if (column_max > pivot_magnitude) {
-        pivot_magnitude = column_max;
-        pivot_column = j;
-      }
-    }
-    const double* const column = &lu(k + 1, pivot_column);
-    pivot_row = k + 1;
-    for (int i = 0; i < below; ++i) {
-      if (std::abs(column[i]) == pivot_magnitude) {
-        pivot_row = k + 1 + i;
-        break;
-      }
-    }
-  }
-  SpeedVector y = b;
-  for (int k = 0; k < n; ++k) std::swap(y(k), y(row_swap[k]));
-  // L y' = y and U z = y' column by column (contiguous axpys; small sizes, no blocking).
-  for (int k = 0; k < n; ++k) {
-    const double value = y(k);
-    for (int i = k + 1; i < n; ++i) y(i) -= value * lu(i, k);
-  }
-  for (int k = n - 1; k >= 0; --k) {
-    const double value = y(k) / lu(k, k);
-    y(k) = value;
-    for (int i = 0; i < k; ++i) y(i) -= value * lu(i, k);
-  }
-  for (int k = n - 1; k >= 0; --k) std::swap(y(k), y(column_swap[k]));
-  x = y;
-  return true;
 }
 
 }  // namespace

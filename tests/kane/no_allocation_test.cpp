@@ -1,26 +1,10 @@
 // Assembling and solving a frame must not touch the heap (Model/Data split, fixed-max sizes).
-// The global operator new of this test program counts allocations while a flag is up.
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+// Counted at malloc itself (tests/heap_counter.hpp): Eigen's allocations as well as operator new's.
 #include <gtest/gtest.h>
 
 #include "kane/kane.hpp"
 #include "random_system.hpp"
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (counting.load()) ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/heap_counter.hpp"
 
 namespace jointload::kane {
 namespace {
@@ -33,15 +17,17 @@ TEST(KaneNoAllocation, AssembleAndSolveAllocateNothing) {
   ASSERT_TRUE(assemble_and_solve(built.model, data).solved());  // warm-up
   const Eigen::VectorXd first = data.unknowns;
 
-  allocations = 0;
-  counting = true;
   SolveStatus status;
-  for (int frame = 0; frame < 10; ++frame) {
-    testing::fill_data(s, built, data);
-    status = assemble_and_solve(built.model, data);
+  long allocations = 0;
+  {
+    const jointload::testing::HeapCounter counter;
+    for (int frame = 0; frame < 10; ++frame) {
+      testing::fill_data(s, built, data);
+      status = assemble_and_solve(built.model, data);
+    }
+    allocations = counter.count();
   }
-  counting = false;
-  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_EQ(allocations, 0);
   EXPECT_TRUE(status.solved());
   EXPECT_LT((data.unknowns - first).norm(), 1e-12 * first.norm());
 }

@@ -1,0 +1,102 @@
+#include "kane/full_pivot_lu.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+namespace jointload::kane {
+
+bool solve_full_pivot_lu(const SystemMatrix& a, const SpeedVector& b, double rank_tolerance,
+                         UnknownVector& x, double& condition_estimate) {
+  const int n = static_cast<int>(a.rows());
+  SystemMatrix lu = a;
+  std::array<int, kMaxUnknowns> row_swap{};
+  std::array<int, kMaxUnknowns> column_swap{};
+  // Pivot search over the whole matrix for step 0; later steps reuse the maximum found while
+  // updating the trailing block.
+  int pivot_row = 0;
+  int pivot_column = 0;
+  double pivot_magnitude = -1.0;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const double magnitude = std::abs(lu(i, j));
+      if (magnitude > pivot_magnitude) {
+        pivot_magnitude = magnitude;
+        pivot_row = i;
+        pivot_column = j;
+      }
+    }
+  }
+  double largest_pivot = pivot_magnitude;
+  if (!(largest_pivot > 0.0)) return false;
+  for (int k = 0; k < n; ++k) {
+    if (!(pivot_magnitude > rank_tolerance * largest_pivot)) return false;
+    row_swap[k] = pivot_row;
+    column_swap[k] = pivot_column;
+    if (pivot_row != k) lu.row(k).swap(lu.row(pivot_row));
+    if (pivot_column != k) lu.col(k).swap(lu.col(pivot_column));
+    const int below = n - k - 1;
+    if (below == 0) {
+      condition_estimate = largest_pivot / pivot_magnitude;
+      break;
+    }
+    double* const multipliers = &lu(k + 1, k);
+    const double inverse_pivot = 1.0 / lu(k, k);
+    for (int i = 0; i < below; ++i) multipliers[i] *= inverse_pivot;
+    // Rank-1 update of the trailing block; the column holding the next pivot is found from the
+    // column maxima (branch-free), its row once at the end. Four running maxima per column: one
+    // is a chain of dependent max operations that dominated the factorization's time.
+    pivot_magnitude = -1.0;
+    for (int j = k + 1; j < n; ++j) {
+      double* const column = &lu(k + 1, j);
+      const double factor = lu(k, j);
+      double m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0;
+      int i = 0;
+      for (; i + 4 <= below; i += 4) {
+        column[i] -= factor * multipliers[i];
+        column[i + 1] -= factor * multipliers[i + 1];
+        column[i + 2] -= factor * multipliers[i + 2];
+        column[i + 3] -= factor * multipliers[i + 3];
+        m0 = std::max(m0, std::abs(column[i]));
+        m1 = std::max(m1, std::abs(column[i + 1]));
+        m2 = std::max(m2, std::abs(column[i + 2]));
+        m3 = std::max(m3, std::abs(column[i + 3]));
+      }
+      for (; i < below; ++i) {
+        column[i] -= factor * multipliers[i];
+        m0 = std::max(m0, std::abs(column[i]));
+      }
+      const double column_max = std::max(std::max(m0, m1), std::max(m2, m3));
+      if (column_max > pivot_magnitude) {
+        pivot_magnitude = column_max;
+        pivot_column = j;
+      }
+    }
+    const double* const column = &lu(k + 1, pivot_column);
+    pivot_row = k + 1;
+    for (int i = 0; i < below; ++i) {
+      if (std::abs(column[i]) == pivot_magnitude) {
+        pivot_row = k + 1 + i;
+        break;
+      }
+    }
+  }
+  SpeedVector y = b;
+  for (int k = 0; k < n; ++k) std::swap(y(k), y(row_swap[k]));
+  // L y' = y and U z = y' column by column (contiguous axpys; small sizes, no blocking).
+  for (int k = 0; k < n; ++k) {
+    const double value = y(k);
+    for (int i = k + 1; i < n; ++i) y(i) -= value * lu(i, k);
+  }
+  for (int k = n - 1; k >= 0; --k) {
+    const double value = y(k) / lu(k, k);
+    y(k) = value;
+    for (int i = 0; i < k; ++i) y(i) -= value * lu(i, k);
+  }
+  for (int k = n - 1; k >= 0; --k) std::swap(y(k), y(column_swap[k]));
+  x = y;
+  return true;
+}
+
+}  // namespace jointload::kane
