@@ -125,13 +125,20 @@ Mat3<T> rotation_matrix(RotationSequence sequence, const Vec3<T>& angles) {
          axis_rotation(f.axis[2], angles(f.angle_index[2]));
 }
 
-// w_AB (returned) and alpha_AB (out), both in A components, from angles, rates and second
-// derivatives [rad/s^2]. With u_f the axis of factor f in A: w = sum s_f u_f and
+// R_AB with w_AB and alpha_AB (both in A components) of a sequence, from the angles, rates and
+// second derivatives [rad, rad/s, rad/s^2], each simple rotation evaluated once. With u_f the
+// axis of factor f in A: w = sum s_f u_f and
 // alpha = sum a_f u_f + (s_0 u_0) x (s_1 u_1) + (s_0 u_0 + s_1 u_1) x (s_2 u_2).
 template <typename T>
-Vec3<T> angular_velocity_and_acceleration(RotationSequence sequence, const Vec3<T>& angles,
-                                          const Vec3<T>& rates, const Vec3<T>& accelerations,
-                                          Vec3<T>& angular_acceleration_out) {
+struct RotationMotion {
+  Mat3<T> rotation;
+  Vec3<T> angular_velocity;
+  Vec3<T> angular_acceleration;
+};
+
+template <typename T>
+RotationMotion<T> rotation_motion(RotationSequence sequence, const Vec3<T>& angles,
+                                  const Vec3<T>& rates, const Vec3<T>& accelerations) {
   const detail::RotationFactors f = detail::rotation_factors(sequence);
   const Mat3<T> m0 = axis_rotation(f.axis[0], angles(f.angle_index[0]));
   const Mat3<T> m01 = m0 * axis_rotation(f.axis[1], angles(f.angle_index[1]));
@@ -142,10 +149,23 @@ Vec3<T> angular_velocity_and_acceleration(RotationSequence sequence, const Vec3<
   const Vec3<T> w1 = rates(f.angle_index[1]) * u1;
   const Vec3<T> w2 = rates(f.angle_index[2]) * u2;
   const Vec3<T> w01 = w0 + w1;
-  angular_acceleration_out = accelerations(f.angle_index[0]) * u0 +
+  RotationMotion<T> out;
+  out.rotation = m01 * axis_rotation(f.axis[2], angles(f.angle_index[2]));
+  out.angular_velocity = w01 + w2;
+  out.angular_acceleration = accelerations(f.angle_index[0]) * u0 +
                              accelerations(f.angle_index[1]) * u1 +
                              accelerations(f.angle_index[2]) * u2 + w0.cross(w1) + w01.cross(w2);
-  return w01 + w2;
+  return out;
+}
+
+// w_AB (returned) and alpha_AB (out) of rotation_motion.
+template <typename T>
+Vec3<T> angular_velocity_and_acceleration(RotationSequence sequence, const Vec3<T>& angles,
+                                          const Vec3<T>& rates, const Vec3<T>& accelerations,
+                                          Vec3<T>& angular_acceleration_out) {
+  const RotationMotion<T> m = rotation_motion(sequence, angles, rates, accelerations);
+  angular_acceleration_out = m.angular_acceleration;
+  return m.angular_velocity;
 }
 
 // w_AB in A components from angles and angle rates [rad/s].

@@ -77,10 +77,11 @@ class RegistrationMotion : public model::FrameElement {
       rates[i] = sign * s[rot[i]].d_dt;
       accelerations[i] = sign * s[rot[i]].d2_dt2;
     }
-    const Matrix3d r_tib = kane::rotation_matrix(kane::RotationSequence::SpaceXYZ, angles);
-    kane::Vector3 alpha_tib;
-    const kane::Vector3 w_tib = kane::angular_velocity_and_acceleration(
-        kane::RotationSequence::SpaceXYZ, angles, rates, accelerations, alpha_tib);
+    const kane::RotationMotion<double> tibia_in_n =
+        kane::rotation_motion(kane::RotationSequence::SpaceXYZ, angles, rates, accelerations);
+    const Matrix3d& r_tib = tibia_in_n.rotation;
+    const Vector3d& w_tib = tibia_in_n.angular_velocity;
+    const Vector3d& alpha_tib = tibia_in_n.angular_acceleration;
 
     // Femur on tibia: body-fixed 3-2-1 (-flexion, b2, b1), Tib components.
     const kane::Vector3 rel_angles(-s.flexion.value,
@@ -92,10 +93,11 @@ class RegistrationMotion : public model::FrameElement {
     const kane::Vector3 rel_acc(-s.flexion.d2_dt2,
                                 mirror_.angle_sign(1) * s[Channel::FemurRot2].d2_dt2,
                                 mirror_.angle_sign(0) * s[Channel::FemurRot1].d2_dt2);
-    const Matrix3d r_rel = kane::rotation_matrix(kane::RotationSequence::BodyZYX, rel_angles);
-    kane::Vector3 alpha_rel;
-    const kane::Vector3 w_rel = kane::angular_velocity_and_acceleration(
-        kane::RotationSequence::BodyZYX, rel_angles, rel_rates, rel_acc, alpha_rel);
+    const kane::RotationMotion<double> femur_on_tibia =
+        kane::rotation_motion(kane::RotationSequence::BodyZYX, rel_angles, rel_rates, rel_acc);
+    const Matrix3d& r_rel = femur_on_tibia.rotation;
+    const Vector3d& w_rel = femur_on_tibia.angular_velocity;
+    const Vector3d& alpha_rel = femur_on_tibia.angular_acceleration;
     const Matrix3d r_fem = r_tib * r_rel;
     const Vector3d w_rel_n = r_tib * w_rel;
     const Vector3d w_fem = w_tib + w_rel_n;

@@ -183,6 +183,21 @@ TEST(Rotation, AngularVelocityAndAccelerationMatchFiniteDifferences) {
   }
 }
 
+// rotation_motion (one evaluation of each simple rotation) agrees with the separate functions.
+TEST(Rotation, RotationMotionAgreesWithMatrixAndRates) {
+  std::mt19937 rng(5);
+  for (RotationSequence seq : kAllRotationSequences) {
+    const AngleSample s = random_sample(rng);
+    const RotationMotion<double> m = rotation_motion(seq, s.angles, s.rates, s.accelerations);
+    Eigen::Vector3d alpha;
+    const Eigen::Vector3d w =
+        angular_velocity_and_acceleration(seq, s.angles, s.rates, s.accelerations, alpha);
+    EXPECT_LT((m.rotation - rotation_matrix(seq, s.angles)).norm(), 1e-15) << to_string(seq);
+    EXPECT_EQ(m.angular_velocity, w) << to_string(seq);
+    EXPECT_EQ(m.angular_acceleration, alpha) << to_string(seq);
+  }
+}
+
 TEST(Rotation, SkewAndVeeAreInverse) {
   const Eigen::Vector3d v(0.3, -1.2, 2.5);
   const Eigen::Vector3d u(-0.7, 0.4, 1.1);
