@@ -1,7 +1,7 @@
 #pragma once
 // The model description format (YAML), compiled by model::compile_model (model/compile.hpp) into
 // a kane::Model plus the per-frame physics it names. One file per model; data/models/ holds the
-// bundled ones (outten2005_knee.yaml is Outten's knee, two_body_chain.yaml a small worked
+// bundled ones (outten2005_knee.yaml is Outten's knee, two_link_arm.yaml a small worked
 // example). Units SI; angles in radians unless a key says _deg. Every key below is checked: an
 // unknown or misspelt key is an error naming the closest valid one.
 //
