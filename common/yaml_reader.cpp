@@ -50,35 +50,7 @@ void reject_duplicate_keys(const YAML::Node& node, const std::string& path,
   }
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 }  // namespace
-
-std::string closest_word(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
-  for (const std::string& candidate : candidates) {
-    const std::size_t d = edit_distance(word, candidate);
-    if (d < best_distance) {
-      best_distance = d;
-      best = candidate;
-    }
-  }
-  return best;
-}
 
 // YamlDocument ----------------------------------------------------------------------------------
 
@@ -119,7 +91,7 @@ void YamlDocument::check_unknown_keys() const {
         const std::string key = entry.first.Scalar();
         if (!known->second.count(key)) {
           const std::vector<std::string> candidates(known->second.begin(), known->second.end());
-          const std::string near = closest_word(key, candidates);
+          const std::string near = closest_name(key, candidates);
           throw InputError(location(s.source, line_of(entry.first, 0), key_path(path, key)) +
                            "unknown key" +
                            (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
@@ -155,7 +127,7 @@ void YamlNode::fail_choice(const std::string& word, const std::vector<std::strin
   std::string list;
   for (std::size_t i = 0; i < names.size(); ++i)
     list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
-  const std::string near = closest_word(word, names);
+  const std::string near = closest_name(word, names);
   fail("'" + word + "' is not " + list +
        (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
 }
@@ -202,7 +174,7 @@ YamlNode YamlNode::child(const std::string& key) const {
       for (const auto& entry : layer.node)
         if (!known.count(entry.first.Scalar())) present.push_back(entry.first.Scalar());
     }
-    const std::string near = closest_word(key, present);
+    const std::string near = closest_name(key, present);
     throw InputError(location(top().state->source, path_.empty() ? 0 : line(), child_path(key)) +
                      "missing" +
                      (near.empty() ? std::string() : " (is '" + near + "' a misspelling of it?)"));

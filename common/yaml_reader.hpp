@@ -17,6 +17,8 @@
 // Numbers: finite doubles only (".nan", ".inf" and text are errors naming the field).
 #include <yaml-cpp/yaml.h>
 
+#include "common/spelling.hpp"  // closest_name, for "did you mean" messages
+
 #include <map>
 #include <memory>
 #include <optional>
@@ -139,10 +141,6 @@ class YamlNode {
   friend class YamlDocument;
   friend YamlNode layered(const YamlNode& over, const YamlNode& base);
 };
-
-// The closest of `candidates` to `word` by edit distance, or "" when none is close (distance
-// more than a third of the word's length, at least 2).
-std::string closest_word(const std::string& word, const std::vector<std::string>& candidates);
 
 // Reading a user file over a default (parameters over the bundled set): maps merge key by key,
 // anything else in `over` replaces `base`. Values, lines and unknown-key marks stay with the

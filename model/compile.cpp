@@ -198,7 +198,7 @@ kane::BodyId Builder::body(const YamlNode& name) const {
   std::vector<std::string> names = {"ground"};
   for (int b = 0; b < model_.kane.body_count(); ++b)
     names.push_back(model_.kane.body(kane::BodyId{b}).name);
-  const std::string near = closest_word(text, names);
+  const std::string near = closest_name(text, names);
   name.fail("no body '" + text + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
 }
 
@@ -209,7 +209,7 @@ kane::PointId Builder::point(const YamlNode& name) const {
     if (model_.kane.point(kane::PointId{p}).name == text) return kane::PointId{p};
     names.push_back(model_.kane.point(kane::PointId{p}).name);
   }
-  const std::string near = closest_word(text, names);
+  const std::string near = closest_name(text, names);
   name.fail("no point '" + text + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
 }
 
@@ -222,7 +222,7 @@ kane::LoadId Builder::load(const YamlNode& name) const {
     if (load.name == text) return kane::LoadId{l};
     names.push_back(load.name);
   }
-  const std::string near = closest_word(text, names);
+  const std::string near = closest_name(text, names);
   name.fail("no known or dependent load '" + text + "'" +
             (near.empty() ? "" : " (did you mean '" + near + "'?)"));
 }
@@ -234,7 +234,7 @@ kane::UnknownId Builder::unknown(const YamlNode& name) const {
     if (model_.kane.unknown_name(kane::UnknownId{u}) == text) return kane::UnknownId{u};
     names.push_back(model_.kane.unknown_name(kane::UnknownId{u}));
   }
-  const std::string near = closest_word(text, names);
+  const std::string near = closest_name(text, names);
   name.fail("no unknown '" + text + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
 }
 
@@ -280,7 +280,7 @@ int Builder::quantity(const YamlNode& name) const {
   const std::string text = name.text();
   const int slot = model_.quantities.find(text);
   if (slot >= 0) return slot;
-  const std::string near = closest_word(text, model_.quantities.names());
+  const std::string near = closest_name(text, model_.quantities.names());
   name.fail("no quantity '" + text + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
 }
 
@@ -301,7 +301,7 @@ const InputQuantity& Builder::provide_input(const YamlNode& name) {
     }
   std::vector<std::string> names;
   for (const InputQuantity& input : model_.inputs) names.push_back(input.name);
-  const std::string near = closest_word(text, names);
+  const std::string near = closest_name(text, names);
   name.fail("no input '" + text + "' (inputs come from known_loads)" +
             (near.empty() ? "" : " (did you mean '" + near + "'?)"));
 }
@@ -619,7 +619,7 @@ std::unique_ptr<FrameElement> make_element(const YamlNode& spec, const ElementRe
   const ElementFactory* factory = registry.find(type.text());
   if (!factory) {
     const std::vector<std::string> types = registry.types();
-    const std::string near = closest_word(type.text(), types);
+    const std::string near = closest_name(type.text(), types);
     std::string list;
     for (const std::string& t : types) list += (list.empty() ? "" : ", ") + t;
     type.fail("no element type '" + type.text() + "'" +
@@ -685,7 +685,7 @@ OutputSpec read_output(const YamlNode& spec, const std::string& column, const st
     }
     const int slot = b.model().quantities.find(prefix + text);
     if (slot < 0) {
-      const std::string near = closest_word(prefix + text, b.model().quantities.names());
+      const std::string near = closest_name(prefix + text, b.model().quantities.names());
       node.fail("no quantity '" + prefix + text + "'" +
                 (near.empty() ? "" : " (did you mean '" + near + "'?)"));
     }

@@ -124,8 +124,8 @@ TEST(YamlReader, LayeredReadingMergesMapsAndKeepsEachFilesLines) {
 }
 
 TEST(YamlReader, ClosestWordNeedsToBeClose) {
-  EXPECT_EQ(closest_word("metrik", {"metric", "cohort"}), "metric");
-  EXPECT_EQ(closest_word("zzzzzz", {"metric", "cohort"}), "");
+  EXPECT_EQ(closest_name("metrik", {"metric", "cohort"}), "metric");
+  EXPECT_EQ(closest_name("zzzzzz", {"metric", "cohort"}), "");
 }
 
 }  // namespace
