@@ -149,8 +149,8 @@ void run(const MocapOptions& o) {
   for (const std::string& note : trial->notes) rr.add_note(note);
   for (std::size_t i = 0; i < agreement.size(); ++i) {
     const report::ForceAgreement& a = agreement[i];
-    const std::string s = "Stance " + std::to_string(i + 1) + " (t = " + format_number(a.start_s) +
-                          " to " + format_number(a.end_s) + " s, " + std::to_string(a.frames) +
+    const std::string s = "Stance " + std::to_string(i + 1) + " (t = " + digits(a.start_s, 4) +
+                          " to " + digits(a.end_s, 4) + " s, " + std::to_string(a.frames) +
                           " frames): ";
     rr.add_key_number(s + "RMS error of the axial TF force", a.rms_error_bw, "BW",
                       "Kingston & Acker 2020: about 0.5 BW in walking");
@@ -223,8 +223,8 @@ void run(const MocapOptions& o) {
   std::cout << "jointload mocap: " << subject.name << ", " << result.frames << " frames -> "
             << out.destination().string() << '\n';
   for (std::size_t i = 0; i < agreement.size(); ++i)
-    std::cout << "  stance " << i + 1 << " (" << format_number(agreement[i].start_s) << "-"
-              << format_number(agreement[i].end_s) << " s): RMS error "
+    std::cout << "  stance " << i + 1 << " (" << digits(agreement[i].start_s, 4) << "-"
+              << digits(agreement[i].end_s, 4) << " s): RMS error "
               << digits(agreement[i].rms_error_bw, 3) << " BW, peak "
               << digits(agreement[i].peak_predicted_bw, 3) << " vs "
               << digits(agreement[i].peak_measured_bw, 3) << " BW ("

@@ -139,10 +139,47 @@ MocapTrialData prepare_mocap_trial(kin::MotionCaptureTrial trial, const kin::Moc
     overrides[p.plate] = p.foot ? kin::to_string(*p.foot) : "none";
   const std::vector<kin::Stance> all = kin::assign_feet(trial, feet, overrides);
   const std::string foot = kin::to_string(subject.side);
+  double span_start = trial.start_time_s(), span_end = trial.end_time_s();
   if (options.require_plate) {
     out.stances = kin::stances_of_foot(all, foot, trial.source);
-    kin::require_plate_under_foot(trial.markers, feet.front(), out.stances, trial.vertical_axis,
-                                  trial.start_time_s(), trial.end_time_s());
+    // The analysed span: the trial, less any stretch at its start or end where the foot stands
+    // on the ground beside the plates (there its ground reaction is unknown); a contact off the
+    // plates between two plate stances is an error.
+    const kin::MarkerTrajectories& m = trial.markers;
+    const auto passes = [&](double a, double b) {
+      try {
+        kin::require_plate_under_foot(m, feet.front(), out.stances, trial.vertical_axis, a, b);
+        return true;
+      } catch (const InputError&) {
+        return false;
+      }
+    };
+    const double first = out.stances.front().start_s, last = out.stances.back().end_s;
+    int lo = 0, hi = m.frame_count() - 1;  // earliest start frame that passes
+    for (int a = 0, b = hi; a < b;) {
+      const int mid = (a + b) / 2;
+      if (passes(m.time(mid), first))
+        b = mid;
+      else
+        a = mid + 1;
+      lo = b;
+    }
+    for (int a = lo, b = m.frame_count() - 1; a < b;) {  // latest end frame that passes
+      const int mid = (a + b + 1) / 2;
+      if (passes(last, m.time(mid)))
+        a = mid;
+      else
+        b = mid - 1;
+      hi = a;
+    }
+    span_start = m.time(lo);
+    span_end = m.time(hi);
+    kin::require_plate_under_foot(m, feet.front(), out.stances, trial.vertical_axis, span_start,
+                                  span_end);
+    if (lo > 0 || hi < m.frame_count() - 1)
+      out.notes.push_back("Analysed span t = " + format_number(span_start) + " to " +
+                          format_number(span_end) + " s: outside it the " + foot +
+                          " foot stands on the ground with no force plate under it.");
   } else {
     for (const kin::Stance& s : all)
       if (s.foot == foot) out.stances.push_back(s);
@@ -171,6 +208,8 @@ MocapTrialData prepare_mocap_trial(kin::MotionCaptureTrial trial, const kin::Moc
   int skipped = 0;
   for (int f = 0; f < n; ++f) {
     MocapFrame m;
+    const double time = trial.markers.time(f);
+    if (time < span_start || time > span_end) continue;
     if (!differentiate_pose(femur, valid, f, h, m.femur) ||
         !differentiate_pose(tibia, valid, f, h, m.tibia)) {
       ++skipped;
