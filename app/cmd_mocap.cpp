@@ -36,6 +36,7 @@ struct MocapOptions {
   std::string trial, grf, subject, output, measured, parameters, flexors;
   double cutoff_hz = 0.0;   // 0: the subject's (default 6 Hz)
   double threshold_N = -1;  // < 0: the subject's (default 20 N)
+  double ankle_share = -1;  // < 0: the parameters' (0: Morrison's single group)
   bool no_filter = false;
   bool quiet = false;
 };
@@ -63,6 +64,7 @@ void run(const MocapOptions& o) {
   lowerlimb::MocapModelOptions model_options;
   model_options.parameters = o.parameters;
   model_options.flexors = o.flexors;
+  model_options.gastrocnemius_ankle_share = o.ankle_share;
   const lowerlimb::MocapRun run = lowerlimb::run_mocap_model(trial, subject.sex, model_options);
   const model::RunResult& result = run.result;
   const double bw = run.body_weight_N;
@@ -128,6 +130,10 @@ void run(const MocapOptions& o) {
   rr.add_parameter("frames carried by quadriceps, hamstrings, gastrocnemius",
                    std::to_string(carried[1]) + ", " + std::to_string(carried[2]) + ", " +
                        std::to_string(carried[3]));
+  rr.add_parameter("gastrocnemius share of the ankle moment",
+                   o.ankle_share > 0.0
+                       ? format_number(o.ankle_share) + " (known gastrocnemius load in stance)"
+                       : std::string("off unless set in --parameters (Morrison's single group)"));
   rr.add_parameter("largest condition estimate", format_number(result.max_condition_estimate));
   rr.add_note(
       "What was estimated and how. Segment poses from rigid cluster fits; joint centres and "
@@ -267,6 +273,13 @@ void setup(CLI::App& command) {
                   "when the ankle plantarflexes in stance, else hamstrings), hamstrings, "
                   "gastrocnemius")
       ->check(CLI::IsMember({"morrison", "hamstrings", "gastrocnemius"}));
+  command
+      .add_option("--gastrocnemius-ankle-share", o->ankle_share,
+                  "in stance with a plantarflexing ankle, the gastrocnemius carries this share "
+                  "of the ankle moment and the rest of the knee moment picks quadriceps or "
+                  "hamstrings (0 = off, Morrison's single group, the default; 0.387 = its share "
+                  "of the triceps surae by gait2392 maximum force)")
+      ->check(CLI::Range(0.0, 1.0));
   command.add_option("--parameters", o->parameters,
                      "parameter YAML layered over data/parameters/mocap_knee.yaml");
   command.add_flag("-q,--quiet", o->quiet, "print nothing but warnings and errors");

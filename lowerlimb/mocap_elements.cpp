@@ -114,9 +114,18 @@ class MorrisonReduction : public model::FrameElement {
     if (femoral.size() != 2) femoral.fail("expected two dependent loads on the femur");
     for (std::size_t i = 0; i < 3; ++i) flexor_tibial_[i] = b.load(tibial.at(i));
     for (std::size_t i = 0; i < 2; ++i) flexor_femoral_[i] = b.load(femoral.at(i));
+    gas_tibial_ = b.load(spec.child("gastrocnemius_tibial"));
+    const YamlNode gas_femoral = spec.child("gastrocnemius_femoral");
+    if (gas_femoral.size() != 2) gas_femoral.fail("expected two dependent loads on the femur");
+    for (std::size_t i = 0; i < 2; ++i) gas_femoral_[i] = b.load(gas_femoral.at(i));
+    ankle_share_ = b.number(spec.child("gastrocnemius_ankle_share"));
+    if (!(ankle_share_ >= 0.0 && ankle_share_ <= 1.0))
+      spec.child("gastrocnemius_ankle_share").fail("must lie in [0, 1] (0 = off)");
     std::vector<kane::LoadId> dependent = {quadriceps_, pf_normal_, pf_ml_};
     for (const kane::LoadId l : flexor_tibial_) dependent.push_back(l);
     for (const kane::LoadId l : flexor_femoral_) dependent.push_back(l);
+    dependent.push_back(gas_tibial_);
+    for (const kane::LoadId l : gas_femoral_) dependent.push_back(l);
     for (const kane::LoadId l : dependent)
       if (k.load(l).magnitude != kane::Magnitude::Dependent)
         spec.fail("quadriceps, patellofemoral and flexor loads must be dependent_loads");
@@ -161,6 +170,7 @@ class MorrisonReduction : public model::FrameElement {
     patellar_ligament_ = q.add("patellar_ligament", Dimension::Force);
     hamstrings_ = q.add("hamstrings", Dimension::Force);
     gastrocnemius_ = q.add("gastrocnemius", Dimension::Force);
+    gas_known_ = q.add("gastrocnemius_from_ankle", Dimension::Force);
     pl_to_q_ = q.add("patella.pl_to_quadriceps", Dimension::None);
     pfn_to_q_ = q.add("patella.pfn_to_quadriceps", Dimension::None);
     contact_ap_ = q.add("contact_ap", Dimension::Length);
@@ -207,12 +217,23 @@ class MorrisonReduction : public model::FrameElement {
     data.quantity(ankle_moment_) = plantarflexion;
     data.quantity(contact_ap_) = contact_from_origin_.x();
 
+    // Ankle-share option: in stance with a plantarflexing ankle, the gastrocnemius carries its
+    // share of the ankle moment (a known load); the rest of the knee moment picks the unknown.
+    for (const kane::LoadId l : {gas_tibial_, gas_femoral_[0], gas_femoral_[1]}) {
+      kane::set_load_direction(k, kd, l, Vector3d::UnitX(), kane::kGround);
+      kane::set_dependent_load(k, kd, l, 0.0);
+    }
+    double remaining = extension_moment;
+    data.quantity(gas_known_) = 0.0;
+    if (ankle_share_ > 0.0 && f->loaded && plantarflexion > 0.0)
+      remaining -= gastrocnemius_from_ankle(model, data, *f, plantarflexion, contact, tib);
+
     int group = kQuadriceps;
-    if (extension_moment < 0.0) {
-      group = choice_ == FlexorChoice::Hamstrings      ? kHamstrings
-              : choice_ == FlexorChoice::Gastrocnemius ? kGastrocnemius
-              : (f->loaded && plantarflexion > 0.0)    ? kGastrocnemius
-                                                       : kHamstrings;
+    if (remaining < 0.0) {
+      group = choice_ == FlexorChoice::Hamstrings || ankle_share_ > 0.0 ? kHamstrings
+              : choice_ == FlexorChoice::Gastrocnemius                  ? kGastrocnemius
+              : (f->loaded && plantarflexion > 0.0)                     ? kGastrocnemius
+                                                                        : kHamstrings;
     }
     data.quantity(group_) = group;
 
@@ -241,7 +262,9 @@ class MorrisonReduction : public model::FrameElement {
     const int group = static_cast<int>(data.quantity(group_));
     data.quantity(patellar_ligament_) = group == kQuadriceps ? m : 0.0;
     data.quantity(hamstrings_) = group == kHamstrings ? m * group_total(kHamstrings) : 0.0;
-    data.quantity(gastrocnemius_) = group == kGastrocnemius ? m * group_total(kGastrocnemius) : 0.0;
+    data.quantity(gastrocnemius_) =
+        data.quantity(gas_known_) +
+        (group == kGastrocnemius ? m * group_total(kGastrocnemius) : 0.0);
     const kane::BodyMotion& tib = motion_of(data, tibia_);
     const Vector3d g(data.quantity(force_), data.quantity(force_ + 1), data.quantity(force_ + 2));
     const Vector3d local = tib.rotation.transpose() * g;
@@ -257,6 +280,44 @@ class MorrisonReduction : public model::FrameElement {
     if (group == kHamstrings)
       return (weight_[0] + weight_[1] + weight_[2] + weight_[3]) / weight_[0];
     return (weight_[4] + weight_[5]) / weight_[4];
+  }
+
+  // Sets the gastrocnemius (both heads, shared by maximum isometric force) to carry
+  // ankle_share_ of the plantarflexing ankle moment; returns its moment on the shank about the
+  // contact point along the tibia's z (+ extending).
+  double gastrocnemius_from_ankle(const model::Model& model, model::Data& data, const MocapFrame& f,
+                                  double plantarflexion, const Vector3d& contact,
+                                  const kane::BodyMotion& tib) const {
+    const kane::Model& k = model.kane;
+    kane::Data& kd = data.kane;
+    const kane::BodyMotion& fem = motion_of(data, femur_);
+    const Vector3d z = tib.rotation.col(2);
+    const double total = weight_[4] + weight_[5];
+    Vector3d distal = Vector3d::Zero(), pull = Vector3d::Zero();  // per unit group tension
+    std::array<Vector3d, 2> proximal{}, u{};
+    double ankle_arm = 0.0;  // plantarflexing moment on the foot per unit group tension
+    for (int i = 0; i < 2; ++i) {
+      const KneeSpan span = knee_span(static_cast<FlexorMuscle>(4 + i), data.quantity(flexion_));
+      proximal[i] = lab_point(f, span.proximal);
+      distal = lab_point(f, span.distal);
+      u[i] = (proximal[i] - distal).normalized();
+      pull += weight_[4 + i] / total * u[i];
+      // Plantarflexion on the foot is about -z (ISB: +z turns the toes up).
+      ankle_arm -= weight_[4 + i] / total * ((distal - f.ankle_centre).cross(u[i])).dot(z);
+    }
+    if (!(ankle_arm > 1e-4)) return 0.0;  // no plantarflexing moment arm: leave it to Morrison
+    const double tension = ankle_share_ * plantarflexion / ankle_arm;
+    data.quantity(gas_known_) = tension;
+    kane::set_point_position(k, kd, k.load(gas_tibial_).point, body_position(tib, distal));
+    kane::set_load_direction(k, kd, gas_tibial_, pull, kane::kGround);
+    kane::set_dependent_load(k, kd, gas_tibial_, tension * pull.norm());
+    for (int i = 0; i < 2; ++i) {
+      const kane::LoadId l = gas_femoral_[static_cast<std::size_t>(i)];
+      kane::set_point_position(k, kd, k.load(l).point, body_position(fem, proximal[i]));
+      kane::set_load_direction(k, kd, l, -u[i], kane::kGround);
+      kane::set_dependent_load(k, kd, l, tension * weight_[4 + i] / total);
+    }
+    return tension * ((distal - contact).cross(pull)).dot(z);
   }
 
   bool extensors(const model::Model& model, model::Data& data, const kane::BodyMotion& tib,
@@ -351,6 +412,10 @@ class MorrisonReduction : public model::FrameElement {
   kane::LoadId muscle_load_, quadriceps_, pf_normal_, pf_ml_;
   std::array<kane::LoadId, 3> flexor_tibial_{};
   std::array<kane::LoadId, 2> flexor_femoral_{};
+  kane::LoadId gas_tibial_;
+  std::array<kane::LoadId, 2> gas_femoral_{};
+  double ankle_share_ = 0.0;
+  int gas_known_ = -1;
   kane::BodyId tibia_, femur_;
   kane::PointId midpoint_, contact_;
   Vector3d tibia_g_, femur_g_, contact_from_origin_, tuberosity_, quadriceps_origin_;

@@ -26,9 +26,16 @@
 //   gait2392), the group's tension shared in proportion to each muscle's maximum isometric force;
 //   the unknown is then the group's first muscle's tension and the others are dependent loads.
 //   `flexors: hamstrings | gastrocnemius` forces one group for every flexing frame.
+//   Option gastrocnemius_ankle_share (0 = off, Morrison as above): in stance, when the ankle's net
+//   moment plantarflexes, the gastrocnemius (both heads) carries this share of it on its own lines
+//   (moment arm about the ankle centre from the lines) as a known load on the shank (at the
+//   calcaneus) and the femur; the knee moment left after its contribution picks the quadriceps
+//   or the hamstrings by its sign. This goes beyond Morrison's one group per frame; see
+//   data/parameters/mocap_knee.yaml for the share.
 //   Keys: muscle (unknown), quadriceps, patellofemoral_normal, patellofemoral_ml (dependent loads
 //   on the femur), patella_midpoint, contact (points), flexor_tibial (3 dependent loads on the
-//   tibia), flexor_femoral (2 on the femur), tibial_tuberosity_m (tibia), quadriceps_origin_m
+//   tibia), flexor_femoral (2 on the femur), gastrocnemius_tibial (1 on the tibia),
+//   gastrocnemius_femoral (2 on the femur), gastrocnemius_ankle_share, tibial_tuberosity_m (tibia), quadriceps_origin_m
 //   (femur), ligament_length_m, patella_length_m, max_isometric_force_N {semimembranosus,
 //   semitendinosus, biceps_femoris_long, biceps_femoris_short, gastrocnemius_medial,
 //   gastrocnemius_lateral}, flexors (morrison | hamstrings | gastrocnemius), lateral (quantities
@@ -36,7 +43,7 @@
 //   -NAME on a left one, since z points right on both).
 //   Quantities: knee_extension_moment [N m], ankle_plantarflexion_moment [N m] (on the foot by
 //   the shank), muscle_group (1 quadriceps, 2 hamstrings, 3 gastrocnemius), patellar_ligament,
-//   hamstrings, gastrocnemius [N, tension; 0 when not carrying], patella.pl_to_quadriceps,
+//   hamstrings, gastrocnemius [N, tension; 0 when not carrying], gastrocnemius_from_ankle [N], patella.pl_to_quadriceps,
 //   patella.pfn_to_quadriceps (0 when the extensors do not carry), contact_ap [m, + anterior of
 //   the knee centre], ground_posterior, ground_superior, ground_lateral [N, tibia axes], and
 //   NAME.lateral for each `lateral` entry.

@@ -48,6 +48,8 @@ std::string mocap_parameters(const MocapTrialData& trial, kin::Sex sex,
   segment(y, "thigh", thigh);
   segment(y, "shank", shank);
   if (!options.flexors.empty()) y.key("flexors").value(options.flexors);
+  if (options.gastrocnemius_ankle_share >= 0.0)
+    y.key("gastrocnemius_ankle_share").value(options.gastrocnemius_ankle_share);
   y.end_map();
   return y.text();
 }

@@ -10,6 +10,7 @@
 // The foot is massless (its 1.4 % of body mass is left out: the ground reaction goes straight to
 // the ankle centre).
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct MocapModelOptions {
   std::string parameters;         // user parameter file layered over the description's
   double gravity_m_s2 = 9.80665;  // magnitude, along minus the lab's vertical axis
   std::string flexors;            // "" (the parameters'), morrison, hamstrings, gastrocnemius
+  double gastrocnemius_ankle_share = -1.0;  // < 0: the parameters' (0 = off)
 };
 
 struct MocapRun {

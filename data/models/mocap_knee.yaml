@@ -42,6 +42,9 @@ points:
   flexor_tibial_3: {body: tibia, at_m: [0, 0, 0]}
   flexor_femoral_1: {body: femur, at_m: [0, 0, 0]}
   flexor_femoral_2: {body: femur, at_m: [0, 0, 0]}
+  gastrocnemius_tibial: {body: tibia, at_m: [0, 0, 0]}    # moved every frame (calcaneus)
+  gastrocnemius_femoral_1: {body: femur, at_m: [0, 0, 0]}
+  gastrocnemius_femoral_2: {body: femur, at_m: [0, 0, 0]}
 
 # Auxiliary speeds (zero in the real motion), one per unknown: each body turned about the lab axes
 # and translated along them.
@@ -86,6 +89,9 @@ dependent_loads:
   - {name: flexor_tibial_3, force: tibia, at: flexor_tibial_3, along: tibia.2}
   - {name: flexor_femoral_1, force: femur, at: flexor_femoral_1, along: femur.2}
   - {name: flexor_femoral_2, force: femur, at: flexor_femoral_2, along: femur.2}
+  - {name: gastrocnemius_tibial, force: tibia, at: gastrocnemius_tibial, along: tibia.2}
+  - {name: gastrocnemius_femoral_1, force: femur, at: gastrocnemius_femoral_1, along: femur.2}
+  - {name: gastrocnemius_femoral_2, force: femur, at: gastrocnemius_femoral_2, along: femur.2}
 
 motion:
   type: mocap_motion
@@ -104,6 +110,9 @@ elements:
     contact: tibiofemoral_contact
     flexor_tibial: [flexor_tibial_1, flexor_tibial_2, flexor_tibial_3]
     flexor_femoral: [flexor_femoral_1, flexor_femoral_2]
+    gastrocnemius_tibial: gastrocnemius_tibial
+    gastrocnemius_femoral: [gastrocnemius_femoral_1, gastrocnemius_femoral_2]
+    gastrocnemius_ankle_share: $gastrocnemius_ankle_share
     tibial_tuberosity_m: ["$tibia_scale * $outten_landmarks_m.tibial_tuberosity.anterior",
                           "$tibia_scale * $outten_landmarks_m.tibial_tuberosity.superior",
                           "$side_sign * $tibia_scale * $outten_landmarks_m.tibial_tuberosity.lateral"]

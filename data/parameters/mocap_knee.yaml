@@ -50,3 +50,9 @@ flexor_max_isometric_force_N:
 # Which flexors carry a flexing knee moment: morrison (gastrocnemius when the ankle's net moment
 # plantarflexes in stance, else hamstrings) | hamstrings | gastrocnemius.
 flexors: morrison
+# Option beyond Morrison's single group (0 = off, the default): in stance, when the ankle moment
+# plantarflexes, the gastrocnemius carries this share of it (on its gait2392 lines, moment arm
+# about the ankle centre from its line), as a known load; the rest of the knee moment then picks
+# quadriceps or hamstrings by its sign. 0.387 = gastrocnemius / (gastrocnemius + soleus) by
+# gait2392 maximum isometric force (1558 + 683) / (1558 + 683 + 3549).
+gastrocnemius_ankle_share: 0

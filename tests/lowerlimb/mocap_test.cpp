@@ -143,15 +143,23 @@ TEST(MocapPipeline, KnownPosesAndLoadsComeBackBeforeFiltering) {
   EXPECT_LT(pose_error, 1e-9);
 
   auto measured = std::make_shared<MocapTrialData>(data);
-  const MocapRun got = run_mocap_model(measured, kin::Sex::Male);
-  const MocapRun want = run_mocap_model(exact_copy(data, leg, true), kin::Sex::Male);
-  ASSERT_EQ(got.result.frames, want.result.frames);
-  const double bw = got.body_weight_N;
-  for (const char* c : kForceColumns)
-    EXPECT_LT(max_abs_difference(got.result, want.result, c) / bw, 1e-6) << c;
-  for (const char* c : kTorqueColumns)
-    EXPECT_LT(max_abs_difference(got.result, want.result, c) / bw, 1e-6) << c;
-  EXPECT_EQ(max_abs_difference(got.result, want.result, "muscle_group"), 0.0);
+  const auto exact = exact_copy(data, leg, true);
+  // Morrison's single group, and the gastrocnemius carrying a share of the ankle moment.
+  for (const double share : {0.0, 0.387}) {
+    MocapModelOptions options;
+    options.gastrocnemius_ankle_share = share;
+    const MocapRun got = run_mocap_model(measured, kin::Sex::Male, options);
+    const MocapRun want = run_mocap_model(exact, kin::Sex::Male, options);
+    ASSERT_EQ(got.result.frames, want.result.frames);
+    const double bw = got.body_weight_N;
+    for (const char* c : kForceColumns)
+      EXPECT_LT(max_abs_difference(got.result, want.result, c) / bw, 1e-6) << c << share;
+    for (const char* c : kTorqueColumns)
+      EXPECT_LT(max_abs_difference(got.result, want.result, c) / bw, 1e-6) << c << share;
+    EXPECT_EQ(max_abs_difference(got.result, want.result, "muscle_group"), 0.0);
+  }
+  const MocapRun want = run_mocap_model(exact, kin::Sex::Male);
+  const double bw = want.body_weight_N;
 
   // The net knee moment against an independent Newton-Euler balance of the shank about the
   // contact point (true motion, de Leva shank, ground reaction at the centre of pressure).
