@@ -5,8 +5,15 @@
 #include <filesystem>
 #include <string>
 
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
 #include "common/table.hpp"
+#include "lowerlimb/mocap_run.hpp"
+#include "lowerlimb/mocap_trial.hpp"
 #include "tests/app/cli_test_fixture.hpp"
+#include "tests/kinematics_input/synthetic_leg.hpp"
 
 namespace jointload {
 namespace {
@@ -80,6 +87,93 @@ TEST_F(MocapCli, MeasuredForceWithoutItsColumnIsOneLine) {
                             " --measured " + measured.string(),
                         "total_N");
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// The text route: the synthetic leg (tests/kinematics_input/synthetic_leg.hpp) written as an
+// OpenSim .trc (mm) and GRF .mot, turned into OpenSim's y-up ground, gives the loads of the same
+// trial held in memory.
+TEST_F(MocapCli, TrcAndGrfMotRouteMatchesTheTrialInMemory) {
+  namespace synthetic = kin::synthetic;
+  const synthetic::Leg leg;
+  const int frames = 120;
+  kin::MotionCaptureTrial trial;
+  trial.source = "walk.trc";
+  trial.markers = synthetic::make_trial(leg, frames, 120.0);
+  // Synthetic lab (x forward, y left, z up) -> OpenSim ground (x forward, y up, z right).
+  const auto to_opensim = [](const Eigen::Vector3d& v) {
+    return Eigen::Vector3d(v.x(), v.z(), -v.y());
+  };
+  for (auto& marker : trial.markers.positions)
+    for (Eigen::Vector3d& x : marker) x = to_opensim(x);
+  trial.vertical_axis = 1;
+  kin::GroundReactionSeries g;
+  g.name = "ground_force";
+  g.rate_hz = 120.0;
+  std::string trc =
+      "PathFileType\t4\t(X/Y/Z)\twalk.trc\nDataRate\tCameraRate\tNumFrames\t"
+      "NumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n120\t120\t" +
+      std::to_string(frames) + "\t" + std::to_string(leg.markers.size()) + "\tmm\t120\t1\t" +
+      std::to_string(frames) + "\nFrame#\tTime";
+  for (const synthetic::Marker& m : leg.markers) trc += "\t" + m.name + "\t\t";
+  trc += "\n\t";
+  for (std::size_t m = 0; m < leg.markers.size(); ++m)
+    trc += "\tX" + std::to_string(m + 1) + "\tY" + std::to_string(m + 1) + "\tZ" +
+           std::to_string(m + 1);
+  trc += "\n\n";
+  std::string mot = "walk_grf.mot\nversion=1\nnRows=" + std::to_string(frames) +
+                    "\nnColumns=10\ninDegrees=yes\nendheader\ntime\tground_force_vx\t"
+                    "ground_force_vy\tground_force_vz\tground_force_px\tground_force_py\t"
+                    "ground_force_pz\tground_torque_x\tground_torque_y\tground_torque_z\n";
+  char cell[64];
+  for (int f = 0; f < frames; ++f) {
+    const double t = f / 120.0;
+    std::snprintf(cell, sizeof cell, "%d\t%.17g", f + 1, t);
+    trc += cell;
+    for (std::size_t m = 0; m < leg.markers.size(); ++m)
+      for (int i = 0; i < 3; ++i) {
+        std::snprintf(cell, sizeof cell, "\t%.17g", 1000.0 * trial.markers.positions[m][f][i]);
+        trc += cell;
+      }
+    trc += "\n";
+    const synthetic::ConstructionPoses p = synthetic::construction_poses(leg, t);
+    const Eigen::Vector3d force(40.0 * std::sin(3 * t), 700.0 + 50.0 * std::sin(5 * t), 10.0);
+    const Eigen::Vector3d cop = to_opensim(p.foot.apply(leg.marker("RMidfootSuperior").local));
+    const Eigen::Vector3d on_floor(cop.x(), 0.0, cop.z());
+    const Eigen::Vector3d torque(0.0, 1.5 * std::cos(t), 0.0);
+    g.force_N.push_back(force);
+    g.cop_m.push_back(on_floor);
+    g.free_moment_Nm.push_back(torque);
+    g.loaded.push_back(true);
+    std::snprintf(cell, sizeof cell, "%.17g", t);
+    mot += cell;
+    for (const Eigen::Vector3d* v : {&force, &on_floor, &torque})
+      for (int i = 0; i < 3; ++i) {
+        std::snprintf(cell, sizeof cell, "\t%.17g", (*v)[i]);
+        mot += cell;
+      }
+    mot += "\n";
+  }
+  trial.ground_reactions.push_back(g);
+  const auto trc_file = write("walk.trc", trc);
+  const auto mot_file = write("walk_grf.mot", mot);
+  const auto subject = write("synthetic.yaml", synthetic::subject_yaml());
+  const auto out = dir_ / "walk";
+  const CommandResult r = run(trc_file.string() + " --grf " + mot_file.string() + " --subject " +
+                              subject.string() + " -o " + out.string() + " --no-filter");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Table loads = read_csv((out / "loads.csv").string());
+  ASSERT_EQ(loads.rows(), static_cast<std::size_t>(frames - 4));
+
+  lowerlimb::MocapTrialOptions options;
+  options.filter = false;
+  auto data = std::make_shared<lowerlimb::MocapTrialData>(
+      lowerlimb::prepare_mocap_trial(trial, kin::read_mocap_subject(subject.string()), options));
+  const lowerlimb::MocapRun memory = lowerlimb::run_mocap_model(data, kin::Sex::Male);
+  for (const char* c : {"tf_axial_bw", "tf_ap_bw", "tf_ml_bw", "hip_si_bw", "quadriceps_bw"}) {
+    const std::vector<double> a = loads.numbers(c), b = memory.result.table().column(c);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-6) << c << " " << i;
+  }
 }
 
 }  // namespace
