@@ -77,14 +77,35 @@ void run(const MocapOptions& o) {
   int carried[4] = {0, 0, 0, 0};
   for (const double g : group) ++carried[std::clamp(static_cast<int>(g), 0, 3)];
 
-  // Measured overlay, per stance of the leg.
+  // Measured overlay, per stance of the leg: the total, and medial/lateral where the file has
+  // them (against the model's two-contact split).
   std::vector<report::ForceAgreement> agreement;
+  struct Compartment {
+    std::string name;
+    std::vector<double> predicted, measured;
+    std::vector<report::ForceAgreement> agreement;
+  };
+  std::vector<Compartment> compartments;
   std::vector<double> meas;
   if (measured) {
     meas = report::measured_at(*measured, t);
     for (const kin::Stance& s : trial->stances)
       agreement.push_back(
           report::compare_force(t, axial, meas, s.start_s, s.end_s, bw, measured->source));
+    if (!measured->medial_N.empty())
+      compartments.push_back({"medial",
+                              result.column("tf_medial_N"),
+                              report::measured_at(*measured, measured->medial_N, t),
+                              {}});
+    if (!measured->lateral_N.empty())
+      compartments.push_back({"lateral",
+                              result.column("tf_lateral_N"),
+                              report::measured_at(*measured, measured->lateral_N, t),
+                              {}});
+    for (Compartment& c : compartments)
+      for (const kin::Stance& s : trial->stances)
+        c.agreement.push_back(report::compare_force(t, c.predicted, c.measured, s.start_s, s.end_s,
+                                                    bw, measured->source));
   }
 
   report::RunOutputInfo info;
@@ -109,6 +130,13 @@ void run(const MocapOptions& o) {
     info.numbers.push_back({p + "peak_error_percent", a.peak_error_percent});
     info.numbers.push_back({p + "r_squared", a.r_squared});
   }
+  for (const Compartment& c : compartments)
+    for (std::size_t i = 0; i < c.agreement.size(); ++i) {
+      const std::string p = "stance" + std::to_string(i + 1) + "_" + c.name + "_";
+      info.numbers.push_back({p + "rms_error_bw", c.agreement[i].rms_error_bw});
+      info.numbers.push_back({p + "peak_error_percent", c.agreement[i].peak_error_percent});
+      info.numbers.push_back({p + "r_squared", c.agreement[i].r_squared});
+    }
   report::write_run_outputs(result, info, out.staging());
 
   report::RunReport rr("jointload mocap: " + subject.name + ", " + o.trial);
@@ -165,6 +193,15 @@ void run(const MocapOptions& o) {
     rr.add_key_number(s + "peak error", a.peak_error_percent, "%");
     rr.add_key_number(s + "R^2 (squared Pearson correlation)", a.r_squared, "");
   }
+  for (const Compartment& c : compartments)
+    for (std::size_t i = 0; i < c.agreement.size(); ++i) {
+      const report::ForceAgreement& a = c.agreement[i];
+      const std::string s =
+          "Stance " + std::to_string(i + 1) + ", " + c.name + " compartment (two-contact split): ";
+      rr.add_key_number(s + "RMS error", a.rms_error_bw, "BW");
+      rr.add_key_number(s + "peak error", a.peak_error_percent, "%");
+      rr.add_key_number(s + "R^2", a.r_squared, "");
+    }
   for (const std::string& w : result.warnings) rr.add_note("Warning: " + w);
 
   // Figures.
@@ -205,13 +242,40 @@ void run(const MocapOptions& o) {
     for (const kin::Stance& s : trial->stances) p.add_shaded_interval(s.start_s, s.end_s);
     rr.add_figure(plot::write_figure(fig, out.staging() / "knee_angles_vs_time"));
   }
+  if (!compartments.empty()) {
+    plot::LineFigure fig;
+    fig.title = "Medial and lateral tibiofemoral force: predicted and measured";
+    fig.caption =
+        "Predicted: the axial force shared by two condylar contacts that also carry the "
+        "valgus-varus torque (intercondylar distance from the parameters). Shaded: "
+        "stance.";
+    for (const Compartment& c : compartments) {
+      plot::Panel& p = fig.add_panel("Time (s)", "Force (BW)", c.name);
+      p.add_series("predicted", t, scaled(c.predicted, 1.0 / bw));
+      p.add_series("measured", t, scaled(c.measured, 1.0 / bw));
+      for (const kin::Stance& s : trial->stances) p.add_shaded_interval(s.start_s, s.end_s);
+      p.zero_line = true;
+    }
+    rr.add_figure(plot::write_figure(fig, out.staging() / "tf_compartments_vs_time"));
+  }
   if (measured) {
     NumericTable table;
-    table.columns = {"t", "tf_axial_N", "measured_total_N", "in_stance"};
+    table.columns = {"t", "tf_axial_N", "measured_total_N"};
+    for (const Compartment& c : compartments) {
+      table.columns.push_back("tf_" + c.name + "_N");
+      table.columns.push_back("measured_" + c.name + "_N");
+    }
+    table.columns.push_back("in_stance");
     for (std::size_t i = 0; i < t.size(); ++i) {
       bool in = false;
       for (const kin::Stance& s : trial->stances) in = in || (t[i] >= s.start_s && t[i] <= s.end_s);
-      table.rows.push_back({t[i], axial[i], meas[i], in ? 1.0 : 0.0});
+      std::vector<double> row = {t[i], axial[i], meas[i]};
+      for (const Compartment& c : compartments) {
+        row.push_back(c.predicted[i]);
+        row.push_back(c.measured[i]);
+      }
+      row.push_back(in ? 1.0 : 0.0);
+      table.rows.push_back(row);
     }
     write_csv(out.staging() / "measured_comparison.csv", table);
     rr.add_output(out.staging() / "measured_comparison.csv",

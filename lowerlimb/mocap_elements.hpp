@@ -35,7 +35,8 @@
 //   Keys: muscle (unknown), quadriceps, patellofemoral_normal, patellofemoral_ml (dependent loads
 //   on the femur), patella_midpoint, contact (points), flexor_tibial (3 dependent loads on the
 //   tibia), flexor_femoral (2 on the femur), gastrocnemius_tibial (1 on the tibia),
-//   gastrocnemius_femoral (2 on the femur), gastrocnemius_ankle_share, tibial_tuberosity_m (tibia), quadriceps_origin_m
+//   gastrocnemius_femoral (2 on the femur), gastrocnemius_ankle_share, intercondylar_distance_m
+//   (medial/lateral split below), tibial_tuberosity_m (tibia), quadriceps_origin_m
 //   (femur), ligament_length_m, patella_length_m, max_isometric_force_N {semimembranosus,
 //   semitendinosus, biceps_femoris_long, biceps_femoris_short, gastrocnemius_medial,
 //   gastrocnemius_lateral}, flexors (morrison | hamstrings | gastrocnemius), lateral (quantities
@@ -43,10 +44,14 @@
 //   -NAME on a left one, since z points right on both).
 //   Quantities: knee_extension_moment [N m], ankle_plantarflexion_moment [N m] (on the foot by
 //   the shank), muscle_group (1 quadriceps, 2 hamstrings, 3 gastrocnemius), patellar_ligament,
-//   hamstrings, gastrocnemius [N, tension; 0 when not carrying], gastrocnemius_from_ankle [N], patella.pl_to_quadriceps,
-//   patella.pfn_to_quadriceps (0 when the extensors do not carry), contact_ap [m, + anterior of
-//   the knee centre], ground_posterior, ground_superior, ground_lateral [N, tibia axes], and
-//   NAME.lateral for each `lateral` entry.
+//   hamstrings, gastrocnemius [N, tension; 0 when not carrying], gastrocnemius_from_ankle [N],
+//   patella.pl_to_quadriceps, patella.pfn_to_quadriceps (0 when the extensors do not carry),
+//   contact_ap [m, + anterior of the knee centre], ground_posterior, ground_superior,
+//   ground_lateral [N, tibia axes], and NAME.lateral for each `lateral` entry; tf_medial,
+//   tf_lateral [N, compressive]: the axial force shared by two condylar contacts
+//   intercondylar_distance_m apart, symmetric about the contact point, that also carry the femur's
+//   torque about the tibia's AP axis: F_m + F_l = axial, (F_m - F_l) d / 2 = valgus-inducing torque
+//   on the tibia.
 #include <memory>
 
 #include "lowerlimb/mocap_trial.hpp"

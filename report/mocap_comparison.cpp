@@ -29,6 +29,11 @@ MeasuredForce read_measured_force(const std::string& path) {
 }
 
 std::vector<double> measured_at(const MeasuredForce& measured, const std::vector<double>& times) {
+  return measured_at(measured, measured.total_N, times);
+}
+
+std::vector<double> measured_at(const MeasuredForce& measured, const std::vector<double>& series,
+                                const std::vector<double>& times) {
   std::vector<double> out(times.size(), std::numeric_limits<double>::quiet_NaN());
   const std::vector<double>& t = measured.time_s;
   for (std::size_t i = 0; i < times.size(); ++i) {
@@ -38,7 +43,7 @@ std::vector<double> measured_at(const MeasuredForce& measured, const std::vector
     if (k == t.size()) k = t.size() - 1;
     const std::size_t j = k - 1;
     const double w = (x - t[j]) / (t[k] - t[j]);
-    out[i] = (1.0 - w) * measured.total_N[j] + w * measured.total_N[k];
+    out[i] = (1.0 - w) * series[j] + w * series[k];
   }
   return out;
 }

@@ -29,8 +29,11 @@ struct ForceAgreement {
   double r_squared = 0.0;
 };
 
-// `measured_at` receives the measured force at each predicted time (NaN outside its span).
+// The measured total force at each predicted time (NaN outside its span); the second form for
+// any measured series on measured.time_s (medial_N, lateral_N).
 std::vector<double> measured_at(const MeasuredForce& measured, const std::vector<double>& times);
+std::vector<double> measured_at(const MeasuredForce& measured, const std::vector<double>& series,
+                                const std::vector<double>& times);
 
 // One agreement per interval [start, end]; an interval with fewer than 3 compared frames is an
 // InputError naming the measured file.

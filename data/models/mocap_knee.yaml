@@ -113,6 +113,7 @@ elements:
     gastrocnemius_tibial: gastrocnemius_tibial
     gastrocnemius_femoral: [gastrocnemius_femoral_1, gastrocnemius_femoral_2]
     gastrocnemius_ankle_share: $gastrocnemius_ankle_share
+    intercondylar_distance_m: $intercondylar_distance_m
     tibial_tuberosity_m: ["$tibia_scale * $outten_landmarks_m.tibial_tuberosity.anterior",
                           "$tibia_scale * $outten_landmarks_m.tibial_tuberosity.superior",
                           "$side_sign * $tibia_scale * $outten_landmarks_m.tibial_tuberosity.lateral"]
@@ -140,6 +141,8 @@ outputs:
   - {column: tf_axial_N, value: -F_TF2, unit: N, normalise: body_weight, frame: tibia, meaning: "+ compression along the tibial long axis"}
   - {column: tf_ml_N, value: F_TF3.lateral, unit: N, normalise: body_weight, frame: tibia, meaning: "+ medially directed force on the femur by the tibia"}
   - {column: tf_resultant_N, norm: [F_TF1, F_TF2, F_TF3], unit: N, normalise: body_weight}
+  - {column: tf_medial_N, value: tf_medial, unit: N, normalise: body_weight, frame: tibia, meaning: "axial force on the medial condyle (two contacts intercondylar_distance_m apart carry the axial force and the valgus torque)"}
+  - {column: tf_lateral_N, value: tf_lateral, unit: N, normalise: body_weight, frame: tibia, meaning: "axial force on the lateral condyle"}
   - {column: tf_torque_valgus_Nm, value: -T_TF1.lateral, unit: Nm, normalise: body_weight_metre, frame: tibia, meaning: "+ valgus-inducing, on the tibia by the femur"}
   - {column: tf_torque_internal_Nm, value: T_TF2.lateral, unit: Nm, normalise: body_weight_metre, frame: tibia, meaning: "+ internal rotation of the tibia, on the tibia by the femur"}
   - {column: hip_ap_N, value: -F_H1, unit: N, normalise: body_weight, frame: femur, meaning: "+ posterior, pelvis on femur"}

@@ -35,6 +35,10 @@ outten_landmarks_m:
 # lies on the SARA flexion axis, i.e. at the femoral condyles' centres; 2 cm is a typical condylar
 # radius of a TKA femoral component; scaled by tibia_scale). A choice: only the torques move with it.
 contact_below_knee_centre_m: 0.02
+# Medial/lateral split of the axial force: two condylar contacts this far apart (medio-lateral),
+# symmetric about the contact point. A choice: 40 mm is a typical distance between the condylar
+# contact centres of a TKA tibial insert (not measured for JW).
+intercondylar_distance_m: 0.04
 patella:                          # Outten 2.2.8-2.2.11 (unscaled)
   ligament_length_m: 0.0645       # Clement et al. 1989
   length_m: 0.05

@@ -42,19 +42,22 @@ TEST_F(MocapCli, GaitTrialEndToEndWithTheMeasuredForce) {
       run(kTrials + "jw_ngait_og3.c3d --subject " + kSubject + " -o " + out.string() +
           " --measured " + kTrials + "jw_ngait_og3_knee_forces_N.csv");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* f : {"loads.csv", "loads.sto", "summary.yaml", "report.md",
-                        "measured_comparison.csv", "tf_axial_vs_time.png", "tf_axial_vs_time.svg"})
+  for (const char* f :
+       {"loads.csv", "loads.sto", "summary.yaml", "report.md", "measured_comparison.csv",
+        "tf_axial_vs_time.png", "tf_axial_vs_time.svg", "tf_compartments_vs_time.png"})
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
   const Table loads = read_csv((out / "loads.csv").string());
-  for (const char* c : {"t", "flexion_deg", "knee_adduction_deg", "tf_axial_N", "tf_ap_N",
-                        "tf_ml_N", "tf_torque_valgus_Nm", "hip_si_N", "patellar_ligament_N",
-                        "quadriceps_N", "tf_axial_bw", "muscle_group"})
+  for (const char* c :
+       {"t", "flexion_deg", "knee_adduction_deg", "tf_axial_N", "tf_ap_N", "tf_ml_N",
+        "tf_torque_valgus_Nm", "hip_si_N", "patellar_ligament_N", "quadriceps_N", "tf_axial_bw",
+        "muscle_group", "tf_medial_N", "tf_lateral_N"})
     EXPECT_TRUE(loads.has_column(c)) << c;
   // Trial seconds: the C3D's first frame is 218 at 120 Hz, two frames go to the derivatives.
   EXPECT_NEAR(loads.numbers("t").front(), 219.0 / 120.0, 1e-9);
   const YAML::Node s = YAML::LoadFile((out / "summary.yaml").string());
   EXPECT_NEAR(s["body_weight_N"].as<double>(), 66.7 * 9.80665, 1e-9);
   ASSERT_TRUE(s["stance1_rms_error_bw"]);
+  ASSERT_TRUE(s["stance1_medial_r_squared"]);  // the eTibia file has medial and lateral
   EXPECT_GT(s["stance1_r_squared"].as<double>(), 0.0);
   EXPECT_GT(s["stance1_peak_predicted_bw"].as<double>(), 1.0);  // a walking knee: well above 1 BW
 }
