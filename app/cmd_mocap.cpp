@@ -76,6 +76,9 @@ void run(const MocapOptions& o) {
   const std::vector<double> group = result.column("muscle_group");
   int carried[4] = {0, 0, 0, 0};
   for (const double g : group) ++carried[std::clamp(static_cast<int>(g), 0, 3)];
+  int gastrocnemius_from_ankle = 0;
+  for (const double f : result.column("gastrocnemius_from_ankle_N"))
+    gastrocnemius_from_ankle += f > 0.0;
 
   // Measured overlay, per stance of the leg: the total, and medial/lateral where the file has
   // them (against the model's two-contact split).
@@ -118,7 +121,8 @@ void run(const MocapOptions& o) {
   info.numbers = {{"body_weight_N", bw},
                   {"frames_quadriceps", double(carried[1])},
                   {"frames_hamstrings", double(carried[2])},
-                  {"frames_gastrocnemius", double(carried[3])}};
+                  {"frames_gastrocnemius", double(carried[3])},
+                  {"frames_gastrocnemius_from_ankle", double(gastrocnemius_from_ankle)}};
   for (std::size_t i = 0; i < agreement.size(); ++i) {
     const std::string p = "stance" + std::to_string(i + 1) + "_";
     const report::ForceAgreement& a = agreement[i];
@@ -157,7 +161,10 @@ void run(const MocapOptions& o) {
                        format_number(trial->segment_model.tibia_length_m) + " m");
   rr.add_parameter("frames carried by quadriceps, hamstrings, gastrocnemius",
                    std::to_string(carried[1]) + ", " + std::to_string(carried[2]) + ", " +
-                       std::to_string(carried[3]));
+                       std::to_string(carried[3]) +
+                       " (gastrocnemius as a share of the ankle "
+                       "moment besides: " +
+                       std::to_string(gastrocnemius_from_ankle) + ")");
   rr.add_parameter("gastrocnemius share of the ankle moment",
                    o.ankle_share > 0.0
                        ? format_number(o.ankle_share) + " (known gastrocnemius load in stance)"

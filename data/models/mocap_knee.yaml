@@ -163,6 +163,7 @@ outputs:
   - {column: ground_lateral_N, value: ground_lateral, unit: N, normalise: body_weight, frame: tibia}
   - {column: hamstrings_N, value: hamstrings, unit: N, normalise: body_weight, meaning: "tension of the four hamstrings together (0 unless they carry)"}
   - {column: gastrocnemius_N, value: gastrocnemius, unit: N, normalise: body_weight, meaning: "tension of both heads together (0 unless they carry)"}
+  - {column: gastrocnemius_from_ankle_N, value: gastrocnemius_from_ankle, unit: N, normalise: body_weight, meaning: "part of gastrocnemius_N set by its share of the ankle moment (option gastrocnemius_ankle_share; 0 when off)"}
   - {column: knee_extension_moment_Nm, value: knee_extension_moment, unit: Nm, normalise: body_weight_metre, frame: tibia, meaning: "net moment of the thigh on the shank about the contact point, + extending"}
   - {column: muscle_group, value: muscle_group, meaning: "which carried the knee moment: 1 quadriceps, 2 hamstrings, 3 gastrocnemius"}
   - {column: foot_loaded, value: foot_loaded, meaning: "1 when a force plate carries the foot"}
