@@ -271,5 +271,61 @@ TEST(MocapPipeline, NoPlateUnderTheFootIsAnError) {
   }
 }
 
+// The mirror image of the right-leg trial, read as a LEFT leg, gives the same anatomical loads:
+// every side-dependent sign (ML forces, valgus and rotation torques, the flexor lines) is right.
+TEST(MocapPipeline, MirroredTrialGivesTheSameLoadsOnTheLeft) {
+  const synthetic::Leg leg;
+  const kin::MotionCaptureTrial right = synthetic_trial(leg, true);
+  kin::MotionCaptureTrial left = right;
+  for (auto& marker : left.markers.positions)
+    for (Vector3d& p : marker) p.y() = -p.y();  // lab y is the subject's left
+  for (std::string& n : left.markers.names) {
+    if (n == "RAsis" || n == "RPsis")
+      n[0] = 'L';
+    else if (n == "LAsis" || n == "LPsis")
+      n[0] = 'R';
+    else if (n[0] == 'R')
+      n[0] = 'L';
+  }
+  kin::GroundReactionSeries& g = left.ground_reactions.front();
+  for (std::size_t k = 0; k < g.force_N.size(); ++k) {
+    g.force_N[k].y() = -g.force_N[k].y();
+    g.cop_m[k].y() = -g.cop_m[k].y();
+    // A moment is a pseudovector: under the reflection y -> -y it becomes (-x, y, -z).
+    g.free_moment_Nm[k] =
+        Vector3d(-g.free_moment_Nm[k].x(), g.free_moment_Nm[k].y(), -g.free_moment_Nm[k].z());
+  }
+  std::string yaml = synthetic::subject_yaml();
+  yaml.replace(yaml.find("side: right"), 11, "side: left");
+  yaml.replace(yaml.find("\nright:"), 7, "\nleft:");
+  std::string mirrored;
+  const std::size_t pelvis_end = yaml.find('\n', yaml.find("pelvis:"));
+  for (std::size_t i = 0; i < yaml.size(); ++i) {  // leg marker names R... -> L...
+    const bool starts_name = yaml[i] == 'R' && i > 0 && (yaml[i - 1] == ' ' || yaml[i - 1] == '[');
+    mirrored += starts_name && i > pelvis_end ? 'L' : yaml[i];
+  }
+  const kin::MocapSubject left_subject = kin::parse_mocap_subject(mirrored, "left.yaml");
+  ASSERT_EQ(left_subject.side, kin::Side::Left);
+  for (const double share : {0.0, 0.387}) {
+    MocapModelOptions options;
+    options.gastrocnemius_ankle_share = share;
+    const MocapRun r = run_mocap_model(
+        std::make_shared<MocapTrialData>(prepare_mocap_trial(right, subject(), unfiltered())),
+        kin::Sex::Male, options);
+    const MocapRun l = run_mocap_model(
+        std::make_shared<MocapTrialData>(prepare_mocap_trial(left, left_subject, unfiltered())),
+        kin::Sex::Male, options);
+    ASSERT_EQ(r.result.frames, l.result.frames);
+    const double bw = r.body_weight_N;
+    for (const model::OutputColumn& c : r.result.schema.columns) {
+      const double scale = c.unit == "N" || c.unit == "Nm" ? bw : 1.0;
+      EXPECT_LT(max_abs_difference(r.result, l.result, c.name) / scale, 1e-9) << c.name << share;
+    }
+    double ml = 0.0;  // not vacuous: the side-dependent columns are not zero
+    for (const double x : r.result.column("tf_ml_N")) ml = std::max(ml, std::abs(x));
+    EXPECT_GT(ml, 1.0);
+  }
+}
+
 }  // namespace
 }  // namespace jointload::lowerlimb
