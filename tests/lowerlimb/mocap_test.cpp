@@ -11,6 +11,7 @@
 #include "common/error.hpp"
 #include "lowerlimb/mocap_run.hpp"
 #include "lowerlimb/mocap_trial.hpp"
+#include "lowerlimb/patellar_curves.hpp"
 #include "tests/kinematics_input/synthetic_leg.hpp"
 
 namespace jointload::lowerlimb {
@@ -167,8 +168,15 @@ TEST(MocapPipeline, KnownPosesAndLoadsComeBackBeforeFiltering) {
   const kane::Body& shank = m.kane.body(m.kane.load(m.kane.unknown_load(kane::UnknownId{6})).on);
   const double contact_below = data.segment_model.tibia_length_m / 0.387057 * 0.02;
   const std::vector<double> moment = want.result.column("knee_extension_moment_Nm");
+  const std::vector<double> group = want.result.column("muscle_group");
+  const std::vector<double> flexion = want.result.column("flexion_deg");
+  const std::vector<double> tf_ap = want.result.column("tf_ap_N");
+  const std::vector<double> tf_axial = want.result.column("tf_axial_N");
+  const std::vector<double> tf_ml = want.result.column("tf_ml_N");
+  const std::vector<double> ligament = want.result.column("patellar_ligament_N");
+  int extensor_frames = 0;
   const double com = 0.4459 * data.segment_model.tibia_length_m;
-  for (std::size_t i = 0; i < want.times.size(); i += 23) {
+  for (std::size_t i = 0; i < want.times.size(); i += 7) {
     const double t = want.times[i];
     const synthetic::TruePose p = synthetic::true_pose(leg, t);
     const OriginMotion o = exact_motion(leg, t, 2);
@@ -188,9 +196,19 @@ TEST(MocapPipeline, KnownPosesAndLoadsComeBackBeforeFiltering) {
     const Vector3d external =
         (g.cop - c).cross(g.force) + g.free_moment + (p.knee + u - c).cross(weight);
     const double expected = (h_dot - external).dot(r.col(2));
-    (void)knee_force;
     EXPECT_NEAR(moment[i], expected, 1e-9 * bw) << t;
+    // Where the extensors carry, the thigh's whole force on the shank is the tibiofemoral force
+    // plus the patellar ligament's pull along the van Eijden line (tibia axes, x anterior).
+    if (group[i] != 1.0) continue;
+    ++extensor_frames;
+    const double pl = patellar_ligament_angle(flexion[i] * M_PI / 180.0).value;
+    // Femur on tibia from the columns' signs (right leg: z lateral): tf_ap = F_TF1, tf_axial =
+    // -F_TF2, tf_ml = F_TF3.
+    const Vector3d tf_on_tibia(tf_ap[i], -tf_axial[i], tf_ml[i]);  // right leg: z lateral
+    const Vector3d total = tf_on_tibia + ligament[i] * Vector3d(std::sin(pl), std::cos(pl), 0.0);
+    EXPECT_LT((r * total - knee_force).norm(), 1e-9 * bw) << t;
   }
+  EXPECT_GT(extensor_frames, 0);
 }
 
 TEST(MocapPipeline, DoublingTheMassDoublesInertialAndGravitationalLoads) {
