@@ -22,6 +22,77 @@ const std::string kSource = JOINTLOAD_SOURCE_DIR;
 const std::string kTrials = kSource + "/data/trials/grand_challenge_jw/";
 const std::string kSubject = kSource + "/data/subjects/grand_challenge_jw.yaml";
 
+namespace synthetic = kin::synthetic;
+
+// The synthetic leg (tests/kinematics_input/synthetic_leg.hpp) as an OpenSim .trc (mm) and GRF
+// .mot, turned into OpenSim's y-up ground, and the same trial in memory. Markers whose names
+// start with `blank` are left empty (gaps) in the .trc for the whole trial.
+struct TextTrial {
+  kin::MotionCaptureTrial trial;
+  std::string trc, mot;
+};
+TextTrial text_trial(const synthetic::Leg& leg, int frames, const std::string& blank = "") {
+  kin::MotionCaptureTrial trial;
+  trial.source = "walk.trc";
+  trial.markers = synthetic::make_trial(leg, frames, 120.0);
+  // Synthetic lab (x forward, y left, z up) -> OpenSim ground (x forward, y up, z right).
+  const auto to_opensim = [](const Eigen::Vector3d& v) {
+    return Eigen::Vector3d(v.x(), v.z(), -v.y());
+  };
+  for (auto& marker : trial.markers.positions)
+    for (Eigen::Vector3d& x : marker) x = to_opensim(x);
+  trial.vertical_axis = 1;
+  kin::GroundReactionSeries g;
+  g.name = "ground_force";
+  g.rate_hz = 120.0;
+  std::string trc =
+      "PathFileType\t4\t(X/Y/Z)\twalk.trc\nDataRate\tCameraRate\tNumFrames\t"
+      "NumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n120\t120\t" +
+      std::to_string(frames) + "\t" + std::to_string(leg.markers.size()) + "\tmm\t120\t1\t" +
+      std::to_string(frames) + "\nFrame#\tTime";
+  for (const synthetic::Marker& m : leg.markers) trc += "\t" + m.name + "\t\t";
+  trc += "\n\t";
+  for (std::size_t m = 0; m < leg.markers.size(); ++m)
+    trc += "\tX" + std::to_string(m + 1) + "\tY" + std::to_string(m + 1) + "\tZ" +
+           std::to_string(m + 1);
+  trc += "\n\n";
+  std::string mot = "walk_grf.mot\nversion=1\nnRows=" + std::to_string(frames) +
+                    "\nnColumns=10\ninDegrees=yes\nendheader\ntime\tground_force_vx\t"
+                    "ground_force_vy\tground_force_vz\tground_force_px\tground_force_py\t"
+                    "ground_force_pz\tground_torque_x\tground_torque_y\tground_torque_z\n";
+  char cell[64];
+  for (int f = 0; f < frames; ++f) {
+    const double t = f / 120.0;
+    std::snprintf(cell, sizeof cell, "%d\t%.17g", f + 1, t);
+    trc += cell;
+    for (std::size_t m = 0; m < leg.markers.size(); ++m)
+      for (int i = 0; i < 3; ++i) {
+        std::snprintf(cell, sizeof cell, "\t%.17g", 1000.0 * trial.markers.positions[m][f][i]);
+        trc += leg.markers[m].name.rfind(blank, 0) == 0 && !blank.empty() ? "\t" : cell;
+      }
+    trc += "\n";
+    const synthetic::ConstructionPoses p = synthetic::construction_poses(leg, t);
+    const Eigen::Vector3d force(40.0 * std::sin(3 * t), 700.0 + 50.0 * std::sin(5 * t), 10.0);
+    const Eigen::Vector3d cop = to_opensim(p.foot.apply(leg.marker("RMidfootSuperior").local));
+    const Eigen::Vector3d on_floor(cop.x(), 0.0, cop.z());
+    const Eigen::Vector3d torque(0.0, 1.5 * std::cos(t), 0.0);
+    g.force_N.push_back(force);
+    g.cop_m.push_back(on_floor);
+    g.free_moment_Nm.push_back(torque);
+    g.loaded.push_back(true);
+    std::snprintf(cell, sizeof cell, "%.17g", t);
+    mot += cell;
+    for (const Eigen::Vector3d* v : {&force, &on_floor, &torque})
+      for (int i = 0; i < 3; ++i) {
+        std::snprintf(cell, sizeof cell, "\t%.17g", (*v)[i]);
+        mot += cell;
+      }
+    mot += "\n";
+  }
+  trial.ground_reactions.push_back(g);
+  return {trial, trc, mot};
+}
+
 class MocapCli : public CliTest {
  protected:
   MocapCli() : CliTest("mocap ") {}
@@ -92,71 +163,14 @@ TEST_F(MocapCli, MeasuredForceWithoutItsColumnIsOneLine) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
-// The text route: the synthetic leg (tests/kinematics_input/synthetic_leg.hpp) written as an
-// OpenSim .trc (mm) and GRF .mot, turned into OpenSim's y-up ground, gives the loads of the same
-// trial held in memory.
+// The text route gives the loads of the same trial held in memory.
 TEST_F(MocapCli, TrcAndGrfMotRouteMatchesTheTrialInMemory) {
-  namespace synthetic = kin::synthetic;
   const synthetic::Leg leg;
   const int frames = 120;
-  kin::MotionCaptureTrial trial;
-  trial.source = "walk.trc";
-  trial.markers = synthetic::make_trial(leg, frames, 120.0);
-  // Synthetic lab (x forward, y left, z up) -> OpenSim ground (x forward, y up, z right).
-  const auto to_opensim = [](const Eigen::Vector3d& v) {
-    return Eigen::Vector3d(v.x(), v.z(), -v.y());
-  };
-  for (auto& marker : trial.markers.positions)
-    for (Eigen::Vector3d& x : marker) x = to_opensim(x);
-  trial.vertical_axis = 1;
-  kin::GroundReactionSeries g;
-  g.name = "ground_force";
-  g.rate_hz = 120.0;
-  std::string trc =
-      "PathFileType\t4\t(X/Y/Z)\twalk.trc\nDataRate\tCameraRate\tNumFrames\t"
-      "NumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n120\t120\t" +
-      std::to_string(frames) + "\t" + std::to_string(leg.markers.size()) + "\tmm\t120\t1\t" +
-      std::to_string(frames) + "\nFrame#\tTime";
-  for (const synthetic::Marker& m : leg.markers) trc += "\t" + m.name + "\t\t";
-  trc += "\n\t";
-  for (std::size_t m = 0; m < leg.markers.size(); ++m)
-    trc += "\tX" + std::to_string(m + 1) + "\tY" + std::to_string(m + 1) + "\tZ" +
-           std::to_string(m + 1);
-  trc += "\n\n";
-  std::string mot = "walk_grf.mot\nversion=1\nnRows=" + std::to_string(frames) +
-                    "\nnColumns=10\ninDegrees=yes\nendheader\ntime\tground_force_vx\t"
-                    "ground_force_vy\tground_force_vz\tground_force_px\tground_force_py\t"
-                    "ground_force_pz\tground_torque_x\tground_torque_y\tground_torque_z\n";
-  char cell[64];
-  for (int f = 0; f < frames; ++f) {
-    const double t = f / 120.0;
-    std::snprintf(cell, sizeof cell, "%d\t%.17g", f + 1, t);
-    trc += cell;
-    for (std::size_t m = 0; m < leg.markers.size(); ++m)
-      for (int i = 0; i < 3; ++i) {
-        std::snprintf(cell, sizeof cell, "\t%.17g", 1000.0 * trial.markers.positions[m][f][i]);
-        trc += cell;
-      }
-    trc += "\n";
-    const synthetic::ConstructionPoses p = synthetic::construction_poses(leg, t);
-    const Eigen::Vector3d force(40.0 * std::sin(3 * t), 700.0 + 50.0 * std::sin(5 * t), 10.0);
-    const Eigen::Vector3d cop = to_opensim(p.foot.apply(leg.marker("RMidfootSuperior").local));
-    const Eigen::Vector3d on_floor(cop.x(), 0.0, cop.z());
-    const Eigen::Vector3d torque(0.0, 1.5 * std::cos(t), 0.0);
-    g.force_N.push_back(force);
-    g.cop_m.push_back(on_floor);
-    g.free_moment_Nm.push_back(torque);
-    g.loaded.push_back(true);
-    std::snprintf(cell, sizeof cell, "%.17g", t);
-    mot += cell;
-    for (const Eigen::Vector3d* v : {&force, &on_floor, &torque})
-      for (int i = 0; i < 3; ++i) {
-        std::snprintf(cell, sizeof cell, "\t%.17g", (*v)[i]);
-        mot += cell;
-      }
-    mot += "\n";
-  }
-  trial.ground_reactions.push_back(g);
+  const TextTrial text = text_trial(leg, frames);
+  const kin::MotionCaptureTrial& trial = text.trial;
+  const std::string& trc = text.trc;
+  const std::string& mot = text.mot;
   const auto trc_file = write("walk.trc", trc);
   const auto mot_file = write("walk_grf.mot", mot);
   const auto subject = write("synthetic.yaml", synthetic::subject_yaml());
@@ -177,6 +191,18 @@ TEST_F(MocapCli, TrcAndGrfMotRouteMatchesTheTrialInMemory) {
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-6) << c << " " << i;
   }
+}
+
+TEST_F(MocapCli, SegmentWithoutMarkersIsOneLine) {
+  const TextTrial text = text_trial(synthetic::Leg(), 120, "RShank");
+  const auto trc = write("walk.trc", text.trc);
+  const auto mot = write("walk_grf.mot", text.mot);
+  const auto subject = write("synthetic.yaml", synthetic::subject_yaml());
+  const auto out = dir_ / "out";
+  expect_one_line_error(trc.string() + " --grf " + mot.string() + " --subject " + subject.string() +
+                            " -o " + out.string(),
+                        "RShank");
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace
