@@ -187,6 +187,16 @@ void run(const MocapOptions& o) {
       "as Outten's model: hip force and torque, tibiofemoral force (AP, axial, ML) and torques "
       "(valgus, internal rotation; none about the flexion axis), and the muscle tension. No "
       "ligaments, no medial/lateral split: the axial force is the total on the tibial plateau.");
+  if (o.ankle_share > 0.0)
+    rr.add_note("Gastrocnemius from the ankle (--gastrocnemius-ankle-share " +
+                format_number(o.ankle_share) +
+                "): in stance, when the ankle moment plantarflexes, the gastrocnemius carries "
+                "that share of it on its own lines, as a known load; the knee moment left after "
+                "its contribution picks the quadriceps or the hamstrings by its sign.");
+  rr.add_note(
+      "Medial and lateral forces: two condylar contacts (intercondylar_distance_m of the "
+      "parameters apart, symmetric about the contact point) carry the axial force and the "
+      "valgus-varus torque; a negative value means that compartment would lift off.");
   for (const std::string& note : trial->notes) rr.add_note(note);
   for (std::size_t i = 0; i < agreement.size(); ++i) {
     const report::ForceAgreement& a = agreement[i];
