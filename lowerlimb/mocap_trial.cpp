@@ -1,5 +1,6 @@
 #include "lowerlimb/mocap_trial.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -154,7 +155,11 @@ MocapTrialData prepare_mocap_trial(kin::MotionCaptureTrial trial, const kin::Moc
         return false;
       }
     };
-    const double first = out.stances.front().start_s, last = out.stances.back().end_s;
+    double first = out.stances.front().start_s, last = out.stances.front().end_s;
+    for (const kin::Stance& s : out.stances) {
+      first = std::min(first, s.start_s);
+      last = std::max(last, s.end_s);
+    }
     int lo = 0, hi = m.frame_count() - 1;  // earliest start frame that passes
     for (int a = 0, b = hi; a < b;) {
       const int mid = (a + b) / 2;
@@ -184,6 +189,8 @@ MocapTrialData prepare_mocap_trial(kin::MotionCaptureTrial trial, const kin::Moc
     for (const kin::Stance& s : all)
       if (s.foot == foot) out.stances.push_back(s);
   }
+  std::sort(out.stances.begin(), out.stances.end(),
+            [](const kin::Stance& a, const kin::Stance& b) { return a.start_s < b.start_s; });
   for (const kin::Stance& s : out.stances)
     out.notes.push_back(
         "Stance of the " + foot + " foot on " + s.plate + ": t = " + format_number(s.start_s) +

@@ -74,7 +74,7 @@ struct MocapTrialData {
   int vertical_axis = 2;
   kin::SegmentModel segment_model;
   std::vector<MocapFrame> frames;    // analysed frames, in time order
-  std::vector<kin::Stance> stances;  // of the leg of interest
+  std::vector<kin::Stance> stances;  // of the leg of interest, in time order
   double marker_rate_hz = 0.0;
   double marker_cutoff_hz = 0.0, plate_cutoff_hz = 0.0;  // 0: not filtered
   std::vector<std::string> notes;
