@@ -94,8 +94,8 @@ void run(const ForwardOptions& o) {
   const ForwardRun result = run_forward(c);
   if (!result.ok()) throw NumericalError(result.message);
   ensure_directory(out);
-  write_csv(out / "forward.csv", result.table);
-  write_sto(out / "forward.sto", result.table, "jointload forward", "t_s", true);
+  write_csv_and_sto(out / "forward.csv", out / "forward.sto", result.table, "jointload forward",
+                    "t_s", true);
   AtomicFile summary(out / "summary.yaml");
   summary.stream() << report::summary_yaml(c, result);
   summary.commit();

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 
 namespace jointload {
 
@@ -111,15 +112,63 @@ std::string storage_label(const std::string& text) {
   return out;
 }
 
-void write_rows(std::ostream& out, const NumericTable& table, char delimiter) {
-  for (std::size_t c = 0; c < table.columns.size(); ++c)
-    out << (c ? std::string(1, delimiter) : "") << table.columns[c];
-  out << '\n';
-  for (const auto& row : table.rows) {
-    for (std::size_t c = 0; c < row.size(); ++c)
-      out << (c ? std::string(1, delimiter) : "") << format_number(row[c]);
-    out << '\n';
+// format_number's text appended to `out` without a temporary string.
+void append_number(std::string& out, double value) {
+  if (value == 0.0) {
+    out.push_back('0');
+    return;
   }
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  out.append(buffer, result.ptr);
+}
+
+// The rows as text in blocks of consecutive rows, formatted on every core (a 100,000-frame run is
+// some 7 million numbers per file, and formatting them was most of the run's time). The blocks
+// are the same bytes whatever the thread count.
+std::vector<std::string> formatted_rows(const NumericTable& table, char delimiter) {
+  constexpr std::size_t kRowsPerBlock = 2048;
+  const std::size_t rows = table.rows.size();
+  std::vector<std::string> blocks((rows + kRowsPerBlock - 1) / kRowsPerBlock);
+  parallel_for(blocks.size(), 0, [&](std::size_t b) {
+    std::string& text = blocks[b];
+    const std::size_t last = std::min(rows, (b + 1) * kRowsPerBlock);
+    for (std::size_t r = b * kRowsPerBlock; r < last; ++r) {
+      const std::vector<double>& row = table.rows[r];
+      for (std::size_t c = 0; c < row.size(); ++c) {
+        if (c) text.push_back(delimiter);
+        append_number(text, row[c]);
+      }
+      text.push_back('\n');
+    }
+  });
+  return blocks;
+}
+
+void write_header_and_rows(std::ostream& out, const std::vector<std::string>& columns,
+                           const std::vector<std::string>& blocks, char delimiter) {
+  std::string header;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (c) header.push_back(delimiter);
+    header += columns[c];
+  }
+  header.push_back('\n');
+  out.write(header.data(), static_cast<std::streamsize>(header.size()));
+  for (const std::string& block : blocks)
+    out.write(block.data(), static_cast<std::streamsize>(block.size()));
+}
+
+std::vector<std::string> storage_labels(const NumericTable& table, const std::string& time_column) {
+  std::vector<std::string> labels = table.columns;
+  for (auto& column : labels) column = column == time_column ? "time" : storage_label(column);
+  return labels;
+}
+
+void write_storage_header(std::ostream& out, const NumericTable& table, const std::string& name,
+                          bool in_degrees) {
+  out << storage_name_line(name) << "\nversion=1\nnRows=" << table.rows.size()
+      << "\nnColumns=" << table.columns.size() << "\ninDegrees=" << (in_degrees ? "yes" : "no")
+      << "\nendheader\n";
 }
 
 }  // namespace
@@ -150,22 +199,32 @@ void require_finite(double value, const std::string& what) {
 
 void write_csv(const std::filesystem::path& path, const NumericTable& table) {
   AtomicFile file(path);
-  write_rows(file.stream(), table, ',');
+  write_header_and_rows(file.stream(), table.columns, formatted_rows(table, ','), ',');
   file.commit();
 }
 
 void write_sto(const std::filesystem::path& path, const NumericTable& table,
                const std::string& name, const std::string& time_column, bool in_degrees) {
-  NumericTable renamed = table;
-  for (auto& column : renamed.columns)
-    column = column == time_column ? "time" : storage_label(column);
   AtomicFile file(path);
-  auto& out = file.stream();
-  out << storage_name_line(name) << "\nversion=1\nnRows=" << table.rows.size()
-      << "\nnColumns=" << table.columns.size() << "\ninDegrees=" << (in_degrees ? "yes" : "no")
-      << "\nendheader\n";
-  write_rows(out, renamed, '\t');
+  write_storage_header(file.stream(), table, name, in_degrees);
+  write_header_and_rows(file.stream(), storage_labels(table, time_column),
+                        formatted_rows(table, '\t'), '\t');
   file.commit();
+}
+
+void write_csv_and_sto(const std::filesystem::path& csv_path, const std::filesystem::path& sto_path,
+                       const NumericTable& table, const std::string& name,
+                       const std::string& time_column, bool in_degrees) {
+  std::vector<std::string> blocks = formatted_rows(table, ',');
+  AtomicFile csv(csv_path);
+  write_header_and_rows(csv.stream(), table.columns, blocks, ',');
+  csv.commit();
+  // A number's text holds no comma, so the .sto body is the CSV's with tabs.
+  for (std::string& block : blocks) std::replace(block.begin(), block.end(), ',', '\t');
+  AtomicFile sto(sto_path);
+  write_storage_header(sto.stream(), table, name, in_degrees);
+  write_header_and_rows(sto.stream(), storage_labels(table, time_column), blocks, '\t');
+  sto.commit();
 }
 
 void ensure_directory(const std::filesystem::path& folder) {

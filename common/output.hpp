@@ -57,6 +57,11 @@ void require_finite(double value, const std::string& what);
 void write_sto(const std::filesystem::path& path, const NumericTable& table,
                const std::string& name, const std::string& time_column, bool in_degrees);
 
+// write_csv and write_sto of the same table, its numbers formatted once.
+void write_csv_and_sto(const std::filesystem::path& csv_path, const std::filesystem::path& sto_path,
+                       const NumericTable& table, const std::string& name,
+                       const std::string& time_column, bool in_degrees);
+
 // Creates the folder (and parents); throws InputError naming it when that fails.
 void ensure_directory(const std::filesystem::path& folder);
 

@@ -81,8 +81,8 @@ void write_run_outputs(const model::RunResult& result, const RunOutputInfo& info
   }
   y.end_map();
   y.end_map();
-  write_csv(folder / "loads.csv", loads);
-  write_sto(folder / "loads.sto", loads, info.sto_name, info.time_column, info.time_in_degrees);
+  write_csv_and_sto(folder / "loads.csv", folder / "loads.sto", loads, info.sto_name,
+                    info.time_column, info.time_in_degrees);
   {
     AtomicFile file(folder / "summary.yaml");
     file.stream() << y.text();

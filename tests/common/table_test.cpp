@@ -60,6 +60,27 @@ TEST(Output, NumbersRoundTripAndFilesAreAtomic) {
   std::filesystem::remove_all(dir);
 }
 
+// Formatting once for both files (write_csv_and_sto), in blocks on every core, gives the bytes
+// of the separate writers, over several blocks and for a run of one row.
+TEST(Output, CsvAndStoFromOneFormattingEqualTheSeparateWriters) {
+  const auto dir = std::filesystem::temp_directory_path() / "jointload_output_blocks_test";
+  ensure_directory(dir);
+  for (const std::size_t rows : {std::size_t{1}, std::size_t{5000}}) {
+    NumericTable table{{"t_s", "x m", "y_N"}, {}};
+    for (std::size_t r = 0; r < rows; ++r)
+      table.add_row({r * 0.01, std::sin(double(r)) * 1e-7, -1.0 / (1.0 + r)});
+    write_csv(dir / "a.csv", table);
+    write_sto(dir / "a.sto", table, "run", "t_s", true);
+    write_csv_and_sto(dir / "b.csv", dir / "b.sto", table, "run", "t_s", true);
+    EXPECT_EQ(read_text_file((dir / "a.csv").string()), read_text_file((dir / "b.csv").string()));
+    EXPECT_EQ(read_text_file((dir / "a.sto").string()), read_text_file((dir / "b.sto").string()));
+    const Table back = read_csv((dir / "b.csv").string());
+    ASSERT_EQ(back.rows(), rows);
+    EXPECT_EQ(back.numbers("y_N")[rows - 1], table.rows[rows - 1][2]);
+  }
+  std::filesystem::remove_all(dir);
+}
+
 // ---- Issue 16: the CSV reader accepts what spreadsheets and lab systems write ----
 
 // The registration-style header with three columns, in every accepted dialect, reads the same.
