@@ -10,6 +10,7 @@
 
 #include "app/command.hpp"
 #include "common/error.hpp"
+#include "common/interrupt_cleanup.hpp"
 #include "common/spelling.hpp"
 #include "common/version.hpp"
 
@@ -97,6 +98,9 @@ bool register_command(const char* name, const char* description, int order, Comm
 
 int main(int argc, char** argv) {
   using namespace jointload::app;
+  // First, before any thread starts: SIGINT/SIGTERM/SIGHUP remove this run's staging folders and
+  // temporary files, so an interrupted run leaves the previous results or nothing new.
+  jointload::install_interrupt_cleanup();
   // Ceres logs some failures through glog (e.g. a rank-deficient covariance) on top of the status
   // we turn into our own message: keep glog quiet so a failure is one line.
   FLAGS_minloglevel = google::GLOG_FATAL;

@@ -1,37 +1,122 @@
 #include "common/output.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
+#include <streambuf>
 
 #include "common/error.hpp"
+#include "common/interrupt_cleanup.hpp"
 
 namespace jointload {
 
-AtomicFile::AtomicFile(std::filesystem::path path)
-    : path_(std::move(path)), partial_(path_.string() + ".partial") {
-  out_.open(partial_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw InputError(location(path_.string()) + "cannot write file");
+namespace {
+
+// The process's umask, read once before main (umask() both reads and sets it, which is not safe
+// once threads run): temporary files get the mode an ordinary file would have.
+const mode_t kUmask = [] {
+  const mode_t mask = ::umask(077);
+  ::umask(mask);
+  return mask;
+}();
+
+// An output stream buffer over a file descriptor (std::ofstream cannot adopt one).
+class FdBuffer : public std::streambuf {
+ public:
+  explicit FdBuffer(int fd) : fd_(fd), buffer_(1 << 16) {
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+  }
+  ~FdBuffer() override = default;
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!flush_buffer()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return flush_buffer() ? 0 : -1; }
+
+ private:
+  bool flush_buffer() {
+    const char* p = pbase();
+    while (p < pptr()) {
+      const ssize_t n = ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return false;
+      p += n;
+    }
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+    return true;
+  }
+  int fd_;
+  std::vector<char> buffer_;
+};
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
+  const std::filesystem::path parent = path_.parent_path();
+  const std::string prefix = temporary_prefix(path_);
+  remove_left_by_dead_processes(parent, prefix);
+  std::string pattern =
+      (parent / (prefix + std::to_string(static_cast<long>(::getpid())) + "-XXXXXX")).string();
+  const std::unique_lock<std::recursive_mutex> hold = defer_interrupts();  // created = registered
+  fd_ = ::mkostemp(pattern.data(), O_CLOEXEC);
+  if (fd_ < 0)
+    throw InputError(location(path_.string()) + "cannot write file: " + std::strerror(errno));
+  temporary_ = pattern;
+  remove_on_interrupt(temporary_);
+  ::fchmod(fd_, 0666 & ~kUmask);  // mkstemp creates 0600
+  buffer_ = std::make_unique<FdBuffer>(fd_);
+  out_.rdbuf(buffer_.get());
 }
 
 AtomicFile::~AtomicFile() {
-  if (!committed_) {
-    out_.close();
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_ && !temporary_.empty()) {
     std::error_code ignored;
-    std::filesystem::remove(partial_, ignored);
+    std::filesystem::remove(temporary_, ignored);
+    keep_on_interrupt(temporary_);
   }
 }
 
 void AtomicFile::commit() {
   out_.flush();
-  if (!out_) throw InputError(location(path_.string()) + "write failed");
-  out_.close();
-  std::filesystem::rename(partial_, path_);
+  const bool closed = ::close(fd_) == 0;
+  fd_ = -1;
+  if (!out_ || !closed) throw InputError(location(path_.string()) + "write failed");
+  const std::unique_lock<std::recursive_mutex> hold = defer_interrupts();
+  if (::rename(temporary_.c_str(), path_.c_str()) != 0)
+    throw InputError(location(path_.string()) + "cannot write file: " + std::strerror(errno));
   committed_ = true;
+  keep_on_interrupt(temporary_);
+}
+
+void refuse_output_over_input(const std::filesystem::path& output,
+                              const std::filesystem::path& input) {
+  if (output.empty() || input.empty()) return;
+  std::error_code ec;
+  const std::filesystem::path out = std::filesystem::weakly_canonical(output, ec);
+  const std::filesystem::path in = std::filesystem::weakly_canonical(input, ec);
+  std::error_code missing;
+  const bool same = out == in || std::filesystem::equivalent(output, input, missing);
+  if (same)
+    throw InputError(location(output.string(), 0, "-o") + "is an input of this run (" +
+                     input.string() + "); writing it would destroy the input, choose another " +
+                     "output file");
 }
 
 void NumericTable::add_row(std::vector<double> row) {

@@ -1,9 +1,14 @@
 #pragma once
-// Result files. Every file is written to "<path>.partial" and renamed into place on commit(), so an
-// interrupted or failed run never leaves a half-written result behind. Numbers are written in the
-// shortest form that reads back to the same double (std::to_chars), so runs are byte-reproducible.
+// Result files. Each file is written into a private temporary file beside it (created with
+// O_EXCL under an unpredictable name ".NAME.jointload-PID-XXXXXX", so no other run shares it and
+// no symlink placed there is followed) and renamed into place on commit(): an interrupted or failed
+// run never leaves a half-written result behind, and the rename replaces a symlink at the
+// destination rather than writing through it. Numbers are written in the shortest form that reads
+// back to the same double (std::to_chars), so runs are byte-reproducible.
 #include <filesystem>
-#include <fstream>
+#include <fstream>  // users write files next to their results
+#include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -12,7 +17,7 @@ namespace jointload {
 class AtomicFile {
  public:
   explicit AtomicFile(std::filesystem::path path);
-  ~AtomicFile();  // removes the .partial file when commit() was never reached
+  ~AtomicFile();  // removes the temporary file when commit() was never reached
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
@@ -21,10 +26,18 @@ class AtomicFile {
 
  private:
   std::filesystem::path path_;
-  std::filesystem::path partial_;
-  std::ofstream out_;
+  std::filesystem::path temporary_;
+  std::unique_ptr<std::streambuf> buffer_;
+  std::ostream out_{nullptr};
+  int fd_ = -1;
   bool committed_ = false;
 };
+
+// Refuses (InputError) an output file that is `input` itself (the same path, a hard link or a
+// symlink to it): writing it would destroy the input. Commands call it for every input file
+// before computing anything, e.g. `fit X.csv -o X.csv`.
+void refuse_output_over_input(const std::filesystem::path& output,
+                              const std::filesystem::path& input);
 
 // A rectangular table of numbers with named columns (units in the names: _deg, _mm, _N, _bw ...).
 struct NumericTable {

@@ -1,7 +1,6 @@
 #include "common/output_folder.hpp"
 
 #include <fcntl.h>
-#include <signal.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
@@ -11,31 +10,11 @@
 #include <system_error>
 
 #include "common/error.hpp"
+#include "common/interrupt_cleanup.hpp"
 
 namespace jointload {
 namespace fs = std::filesystem;
 namespace {
-
-std::string staging_prefix(const fs::path& destination) {
-  return "." + destination.filename().string() + ".jointload-";
-}
-
-// Staging folders of processes that no longer exist (a killed run) are removed.
-void remove_stale_staging(const fs::path& parent, const std::string& prefix) {
-  std::error_code ec;
-  for (const fs::directory_entry& entry : fs::directory_iterator(parent, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    const std::string rest = name.substr(prefix.size());
-    const std::size_t dash = rest.find('-');
-    if (dash == std::string::npos) continue;
-    const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
-    if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) {
-      std::error_code ignored;
-      fs::remove_all(entry.path(), ignored);
-    }
-  }
-}
 
 bool is_replaceable(const fs::path& destination) {
   std::error_code ec;
@@ -59,20 +38,23 @@ OutputFolder::OutputFolder(fs::path destination) : destination_(std::move(destin
     throw InputError(location(destination_.string()) +
                      "exists and is not a jointload results folder (no " + kRunMarkerFile +
                      "); choose a new or empty folder");
-  const std::string prefix = staging_prefix(destination_);
-  remove_stale_staging(parent, prefix);
+  const std::string prefix = temporary_prefix(destination_);
+  remove_left_by_dead_processes(parent, prefix);
   std::string pattern =
       (parent / (prefix + std::to_string(static_cast<long>(::getpid())) + "-XXXXXX")).string();
+  const std::unique_lock<std::recursive_mutex> hold = defer_interrupts();  // created = registered
   if (::mkdtemp(pattern.data()) == nullptr)
     throw InputError(location(parent.string()) +
                      "cannot create a staging folder: " + std::strerror(errno));
   staging_ = pattern;
+  remove_on_interrupt(staging_);
 }
 
 OutputFolder::~OutputFolder() {
   if (committed_ || staging_.empty()) return;
   std::error_code ignored;
   fs::remove_all(staging_, ignored);
+  keep_on_interrupt(staging_);
 }
 
 void OutputFolder::protect_input(const fs::path& input) const {
@@ -95,6 +77,9 @@ fs::path OutputFolder::path(const std::string& relative) const {
 }
 
 void OutputFolder::commit() {
+  // An interrupt waits until the set is in place (or this throws), then removes what is left at
+  // the staging path: nothing, or the earlier set after an exchange.
+  const std::unique_lock<std::recursive_mutex> hold = defer_interrupts();
   {
     std::ofstream marker(staging_ / kRunMarkerFile);
     marker << "This folder holds the complete output set of one jointload run.\n";
@@ -102,6 +87,7 @@ void OutputFolder::commit() {
   }
   if (::rename(staging_.c_str(), destination_.c_str()) == 0) {
     committed_ = true;
+    keep_on_interrupt(staging_);
     return;
   }
   if (errno != EEXIST && errno != ENOTEMPTY && errno != EISDIR)
@@ -117,6 +103,7 @@ void OutputFolder::commit() {
   committed_ = true;
   std::error_code ignored;
   fs::remove_all(staging_, ignored);  // now the earlier set
+  keep_on_interrupt(staging_);
 }
 
 }  // namespace jointload

@@ -51,7 +51,7 @@ TEST(Output, NumbersRoundTripAndFilesAreAtomic) {
     f.stream() << "half";
   }  // not committed
   EXPECT_FALSE(std::filesystem::exists(dir / "never.csv"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "never.csv.partial"));
+  EXPECT_TRUE(std::filesystem::is_empty(dir));  // no temporary file left
   NumericTable table{{"t_s", "x_m"}, {}};
   table.add_row({0.0, 1.5});
   write_sto(dir / "a.sto", table, "test", "t_s", false);
