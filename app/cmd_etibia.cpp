@@ -19,8 +19,7 @@ struct EtibiaArguments {
 };
 
 void run_etibia(const EtibiaArguments& a) {
-  if (std::filesystem::exists(a.output) && std::filesystem::equivalent(a.input, a.output))
-    throw InputError(location(a.output, 0, "-o") + "would overwrite the input file");
+  refuse_output_over_input(a.output, a.input);
   const kin::MeasuredKneeForce force = kin::read_etibia_forces(a.input);
   const std::string parent = std::filesystem::path(a.output).parent_path().string();
   if (!parent.empty()) ensure_directory(parent);

@@ -48,6 +48,8 @@ void require_finite_fit(const kin::PolynomialFit& fit, const std::string& what,
 }
 
 void run_fit(const FitArguments& a) {
+  for (const std::string& input : {a.registration, a.subject, a.coordinate_map})
+    refuse_output_over_input(a.output, input);
   kin::FitOptions options;
   if (a.degree >= 0) {
     options.rule = kin::DegreeRule::Fixed;

@@ -76,6 +76,7 @@ void run_fit_surface(const SurfaceArguments& a) {
     options.degree = a.degree;
   }
   options.loss = kin::parse_robust_loss(a.robust);
+  refuse_output_over_input(a.output, a.points);
   const Table table = read_csv(a.points);
   const kin::SurfaceFit fit = kin::fit_surface(table.numbers("x"), table.numbers("y"),
                                                table.numbers("z"), options, a.points);

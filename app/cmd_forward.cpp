@@ -1,7 +1,7 @@
 // `jointload forward`: the Engin & Moeinzadeh (1982) 2-D forward dynamic knee model
 // (lowerlimb/forward_run.hpp). One response -> OUTDIR/forward.csv, forward.sto, summary.yaml;
 // --sweep -> OUTDIR/sweep.csv (the report's 30 pulses). Everything is computed before any file is
-// written, so a failed run leaves no result files.
+// written, and the files are staged and put in place as one set (common/output_folder.hpp).
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -13,6 +13,7 @@
 #include "app/command.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/output_folder.hpp"
 #include "lowerlimb/forward_run.hpp"
 #include "report/forward_figures.hpp"
 #include "report/forward_outputs.hpp"
@@ -67,7 +68,10 @@ lowerlimb::ForwardCase build_case(const ForwardOptions& o) {
 void run(const ForwardOptions& o) {
   using namespace lowerlimb;
   const ForwardCase c = build_case(o);
-  const std::filesystem::path out(o.out_dir);
+  // Staged before the run, so an unusable -o is refused at once; the set appears on commit().
+  OutputFolder folder(o.out_dir);
+  folder.protect_input(c.source);
+  const std::filesystem::path& out = folder.staging();
   if (o.sweep) {
     const int threads =
         o.threads > 0 ? o.threads
@@ -82,18 +86,17 @@ void run(const ForwardOptions& o) {
                     << " at t = " << format_number(e.summary.end_time_s) << " s, flexion "
                     << format_number(e.summary.min_flexion_deg) << " deg\n";
         });
-    ensure_directory(out);
     report::write_sweep_csv((out / "sweep.csv").string(), sweep);
     report::RunReport run_report("jointload forward --sweep: the report's 30 pulse responses");
     run_report.add_input(c.source, "base case");
     run_report.add_output(out / "sweep.csv", "one row per pulse shape, amplitude and duration");
     run_report.write(out);
-    if (!o.quiet) std::cout << (out / "sweep.csv").string() << '\n';
+    folder.commit();
+    if (!o.quiet) std::cout << (folder.destination() / "sweep.csv").string() << '\n';
     return;
   }
   const ForwardRun result = run_forward(c);
   if (!result.ok()) throw NumericalError(result.message);
-  ensure_directory(out);
   write_csv(out / "forward.csv", result.table);
   write_sto(out / "forward.sto", result.table, "jointload forward", "t_s", true);
   AtomicFile summary(out / "summary.yaml");
@@ -113,7 +116,8 @@ void run(const ForwardOptions& o) {
   run_report.add_output(out / "forward.sto", "the same table for OpenSim");
   run_report.add_output(out / "summary.yaml", "turning point, peaks, energy drift, iterations");
   run_report.write(out);
-  if (!o.quiet) std::cout << (out / "forward.csv").string() << '\n';
+  folder.commit();
+  if (!o.quiet) std::cout << (folder.destination() / "forward.csv").string() << '\n';
 }
 
 void setup(CLI::App& command) {
@@ -123,7 +127,8 @@ void setup(CLI::App& command) {
   command
       .add_option("-o,--output", options->out_dir,
                   "output folder: forward.csv, forward.sto (OpenSim), summary.yaml, report.md; "
-                  "with --sweep sweep.csv")
+                  "with --sweep sweep.csv (created; an earlier jointload result there is "
+                  "replaced as a whole)")
       ->required();
   command.add_option("--dt", options->dt, "time step, s (report: 1e-4)");
   command.add_option("--tolerance", options->tolerance,

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "common/output_folder.hpp"
 #include "lowerlimb/inverse_run.hpp"
 #include "studies/sample_study.hpp"
 
@@ -22,6 +23,9 @@ struct InverseOptions {
 };
 
 void run(const InverseOptions& o) {
+  // Staged before the run: an unusable -o is refused at once, and an interrupted run leaves the
+  // previous set or nothing new.
+  OutputFolder out(o.output);
   const std::string path = o.subject.empty() ? lowerlimb::default_subject_path() : o.subject;
   const lowerlimb::LoadedSubject loaded = lowerlimb::load_subject(path, o.parameters);
   lowerlimb::InverseRunOptions options;
@@ -38,7 +42,8 @@ void run(const InverseOptions& o) {
   output.plots = o.plots;
   output.thesis_reference = o.subject.empty() && o.parameters.empty();  // the bundled inputs
   output.command = "jointload inverse";
-  studies::write_sample_outputs(study, o.output, output);
+  studies::write_sample_outputs(study, out, output);
+  out.commit();
   if (o.quiet) return;
   std::cout << "jointload inverse: " << loaded.subject.name << ", " << result.result.frames
             << " frames -> " << o.output << '\n';
@@ -51,8 +56,8 @@ void setup(CLI::App& command) {
                      "fitted-kinematics YAML (default: the bundled sample normal subject)");
   command
       .add_option("-o,--output", options->output,
-                  "output folder: loads.csv, loads.sto (OpenSim), summary.yaml, "
-                  "report.md")
+                  "output folder: loads.csv, loads.sto (OpenSim), summary.yaml, report.md "
+                  "(created; an earlier jointload result there is replaced as a whole)")
       ->required();
   command.add_option("--frames", options->frames, "time samples over t in [0, 1] (default 101)")
       ->check(CLI::Range(2, 1000000));

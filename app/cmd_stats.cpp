@@ -68,6 +68,7 @@ int parse_digits(const std::string& text) {
 
 void run_stats(const StatsOptions& options, bool columns_given) {
   const int digits = parse_digits(options.significant_digits);
+  refuse_output_over_input(options.output, options.table);
   std::ostringstream report;  // everything is computed before anything is printed
   if (!options.summaries.empty()) {
     if (!options.table.empty()) throw InputError("give either TABLE.csv or --summary, not both");

@@ -13,6 +13,7 @@
 #include "app/command.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/output_folder.hpp"
 #include "common/table.hpp"
 #include "lowerlimb/inverse_run.hpp"
 #include "studies/cohort_study.hpp"
@@ -34,7 +35,11 @@ struct CommonOptions {
 };
 
 void add_common(CLI::App& command, CommonOptions& o, bool threads) {
-  command.add_option("-o,--output", o.output, "output folder (created)")->required();
+  command
+      .add_option("-o,--output", o.output,
+                  "output folder (created; an earlier jointload result there is replaced as a "
+                  "whole, any other non-empty folder is refused)")
+      ->required();
   command
       .add_option("--frames", o.frames,
                   "time samples per inverse run over t in [0, 1] (default 101)")
@@ -90,6 +95,7 @@ struct CompareOptions : CommonOptions {
 };
 
 void run_compare(const CompareOptions& o) {
+  OutputFolder::require_usable(o.output);  // before the runs, not after
   const std::string path = o.input.empty() ? studies::default_cohort_path() : o.input;
   const studies::Cohort cohort = studies::read_cohort(path);
   studies::CohortOptions options;
@@ -128,6 +134,7 @@ std::string default_rollback_subject() {
 }
 
 void run_rollback(const RollbackCliOptions& o) {
+  OutputFolder::require_usable(o.output);
   studies::RollbackOptions options;
   options.translations_mm = parse_mm_list(o.translations, "--translations");
   options.femur_shifts_mm = parse_mm_list(o.femur_shifts, "--femur-shift");
@@ -157,6 +164,7 @@ struct SampleCliOptions : CommonOptions {
 };
 
 void run_sample(const SampleCliOptions& o) {
+  OutputFolder::require_usable(o.output);
   const std::string path = o.input.empty() ? lowerlimb::default_subject_path() : o.input;
   const studies::SampleStudy study = studies::run_sample_study(path, o.frames, o.parameters);
   print_warnings(study.subject.name, study.run.result.warnings);

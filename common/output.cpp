@@ -100,7 +100,8 @@ void AtomicFile::commit() {
   if (!out_ || !closed) throw InputError(location(path_.string()) + "write failed");
   const std::unique_lock<std::recursive_mutex> hold = defer_interrupts();
   if (::rename(temporary_.c_str(), path_.c_str()) != 0)
-    throw InputError(location(path_.string()) + "cannot write file: " + std::strerror(errno));
+    throw InputError(location(path_.string()) +
+                     "cannot rename into place: " + std::strerror(errno));
   committed_ = true;
   keep_on_interrupt(temporary_);
 }

@@ -1,6 +1,7 @@
 #include "common/output_folder.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
@@ -16,6 +17,13 @@ namespace jointload {
 namespace fs = std::filesystem;
 namespace {
 
+// Read once before main: umask() also sets it, which is not safe once threads run.
+const mode_t kUmask = [] {
+  const mode_t mask = ::umask(077);
+  ::umask(mask);
+  return mask;
+}();
+
 bool is_replaceable(const fs::path& destination) {
   std::error_code ec;
   if (!fs::is_directory(fs::symlink_status(destination, ec))) return false;
@@ -23,21 +31,34 @@ bool is_replaceable(const fs::path& destination) {
   return fs::is_empty(destination, ec) && !ec;
 }
 
+fs::path normal_destination(const fs::path& destination) {
+  if (destination.empty()) throw InputError("-o: the output folder is empty");
+  fs::path out = fs::absolute(destination).lexically_normal();
+  if (out.filename().empty()) out = out.parent_path();
+  return out;
+}
+
+void check_replaceable(const fs::path& destination) {
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(destination, ec);
+  if (fs::exists(status) && !is_replaceable(destination))
+    throw InputError(location(destination.string()) +
+                     "exists and is not a jointload results folder (no " + kRunMarkerFile +
+                     "); choose a new or empty folder");
+}
+
 }  // namespace
 
-OutputFolder::OutputFolder(fs::path destination) : destination_(std::move(destination)) {
-  if (destination_.empty()) throw InputError("-o: the output folder is empty");
-  destination_ = fs::absolute(destination_).lexically_normal();
-  if (destination_.filename().empty()) destination_ = destination_.parent_path();
+void OutputFolder::require_usable(const fs::path& destination) {
+  check_replaceable(normal_destination(destination));
+}
+
+OutputFolder::OutputFolder(fs::path destination) : destination_(normal_destination(destination)) {
   const fs::path parent = destination_.parent_path();
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw InputError(location(parent.string()) + "cannot create folder: " + ec.message());
-  const fs::file_status status = fs::symlink_status(destination_, ec);
-  if (fs::exists(status) && !is_replaceable(destination_))
-    throw InputError(location(destination_.string()) +
-                     "exists and is not a jointload results folder (no " + kRunMarkerFile +
-                     "); choose a new or empty folder");
+  check_replaceable(destination_);
   const std::string prefix = temporary_prefix(destination_);
   remove_left_by_dead_processes(parent, prefix);
   std::string pattern =
@@ -85,6 +106,8 @@ void OutputFolder::commit() {
     marker << "This folder holds the complete output set of one jointload run.\n";
     if (!marker) throw InputError(location(staging_.string()) + "cannot write the run marker");
   }
+  // mkdtemp made the staging folder private (0700); the results get an ordinary folder's mode.
+  ::chmod(staging_.c_str(), 0777 & ~kUmask);
   if (::rename(staging_.c_str(), destination_.c_str()) == 0) {
     committed_ = true;
     keep_on_interrupt(staging_);

@@ -26,6 +26,9 @@ namespace jointload {
 class OutputFolder {
  public:
   explicit OutputFolder(std::filesystem::path destination);
+  // Throws the InputError the constructor would, without staging anything: commands call it
+  // before a long computation so an unusable -o is refused at once.
+  static void require_usable(const std::filesystem::path& destination);
   ~OutputFolder();  // removes the staging folder when commit() was never reached
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/output_folder.hpp"
 #include "common/parallel.hpp"
 #include "common/peaks.hpp"
 #include "common/progress.hpp"
@@ -277,9 +278,13 @@ std::string metric_label(const std::string& column) {
   return column;
 }
 
-void write_cohort_outputs(const CohortResult& result, const fs::path& folder,
+void write_cohort_outputs(const CohortResult& result, const fs::path& destination,
                           const CohortOutputOptions& options) {
-  ensure_directory(folder);
+  OutputFolder out(destination);  // the whole set appears at once on commit()
+  out.protect_input(result.cohort.source_file);
+  for (const CohortSubjectResult& s : result.subjects)
+    for (const std::string& f : s.input_files) out.protect_input(f);
+  const fs::path& folder = out.staging();
   const stats::GroupComparison& comparison = result.comparison;
   const std::string& metric = result.metric;
 
@@ -403,6 +408,7 @@ void write_cohort_outputs(const CohortResult& result, const fs::path& folder,
       "Statistics: studies/statistics.hpp (sd with n - 1; two-sided p; Welch-Satterthwaite df; "
       "Kruskal-Wallis with tie correction). Two groups compare first minus second.");
   run_report.write(folder);
+  out.commit();
 }
 
 }  // namespace jointload::studies

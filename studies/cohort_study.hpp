@@ -105,11 +105,12 @@ struct CohortOutputOptions {
   bool thesis_reference = false;  // the bundled cohort: print Outten's numbers beside ours
 };
 
-// Writes into `folder` (created): subjects.csv (subject, group, metric, value, flexion_at_max_deg,
+// Writes the set into `folder` (staged and put in place whole, common/output_folder.hpp; an input
+// inside the folder is refused): subjects.csv (subject, group, metric, value, flexion_at_max_deg,
 // t_at_max, file), stats.yaml (studies/group_comparison.hpp keys, shortest exact numbers; the same
 // as `jointload stats subjects.csv --digits 0` apart from the heading), and with plots the box plot
 // cohort_box (Fig 3.13) and cohort_curves (the metric versus flexion of every subject), then
-// report.md. Result files are complete or absent (AtomicFile).
+// report.md.
 void write_cohort_outputs(const CohortResult& result, const std::filesystem::path& folder,
                           const CohortOutputOptions& options);
 

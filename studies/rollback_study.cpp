@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/output_folder.hpp"
 #include "common/parallel.hpp"
 #include "common/progress.hpp"
 #include "kinematics_input/fitted_kinematics.hpp"
@@ -318,9 +319,11 @@ plot::LineFigure max_load_figure(const std::vector<const RollbackCase*>& cases, 
 
 }  // namespace
 
-void write_rollback_outputs(const RollbackResult& result, const fs::path& folder,
+void write_rollback_outputs(const RollbackResult& result, const fs::path& destination,
                             const RollbackOutputOptions& options) {
-  ensure_directory(folder);
+  OutputFolder out(destination);  // the whole set appears at once on commit()
+  for (const std::string& f : result.input_files) out.protect_input(f);
+  const fs::path& folder = out.staging();
   const std::vector<const RollbackCase*> translations =
       sorted_cases(result, WhatIf::ContactTranslation);
   const std::vector<const RollbackCase*> shifts = sorted_cases(result, WhatIf::FemurShift);
@@ -548,6 +551,7 @@ void write_rollback_outputs(const RollbackResult& result, const fs::path& folder
     }
   }
   run_report.write(folder);
+  out.commit();
 }
 
 }  // namespace jointload::studies

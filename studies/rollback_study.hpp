@@ -120,7 +120,8 @@ struct RollbackOutputOptions {
 // rollback.csv (Table 3.1 equivalent, rows by decreasing translation, the in vivo row flagged),
 // femur_shift.csv (when shifts were run), figures fig2_14_contact_patterns, fig3_14_in_vivo_loads,
 // fig3_15_max_tf_vs_translation, fig3_16_max_quadriceps_vs_translation, rollback_load_curves,
-// femur_shift_max_loads, and report.md, into `folder`.
+// femur_shift_max_loads, and report.md, into `folder` (staged and put in place whole,
+// common/output_folder.hpp; an input inside the folder is refused).
 void write_rollback_outputs(const RollbackResult& result, const std::filesystem::path& folder,
                             const RollbackOutputOptions& options);
 

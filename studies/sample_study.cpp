@@ -28,8 +28,14 @@ SampleStudy run_sample_study(const std::string& subject_yaml, int frames,
 
 void write_sample_outputs(const SampleStudy& study, const fs::path& destination,
                           const SampleOutputOptions& options) {
-  const NumericTable loads = study.run.result.table();
   OutputFolder out(destination);
+  write_sample_outputs(study, out, options);
+  out.commit();
+}
+
+void write_sample_outputs(const SampleStudy& study, OutputFolder& out,
+                          const SampleOutputOptions& options) {
+  const NumericTable loads = study.run.result.table();
   const std::vector<std::string> inputs = report::subject_input_files(study.subject);
   for (const std::string& file : inputs) out.protect_input(file);
   const fs::path& folder = out.staging();
@@ -59,7 +65,6 @@ void write_sample_outputs(const SampleStudy& study, const fs::path& destination,
       "Signs: lowerlimb/conventions.hpp section 4 (the thesis's figure captions). Time t runs over "
       "the deep knee bend from 0 to 1 (Outten eq. 2.2.1).");
   run_report.write(folder);
-  out.commit();
 }
 
 }  // namespace jointload::studies

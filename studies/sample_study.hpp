@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "common/output.hpp"
+#include "common/output_folder.hpp"
 #include "kinematics_input/subject.hpp"
 #include "lowerlimb/inverse_run.hpp"
 #include "plot/figures.hpp"
@@ -47,8 +48,12 @@ struct SampleOutputOptions {
   std::string command = "jointload study sample";  // names the run in report.md's title
 };
 
-// loads.csv, loads.sto, summary.yaml, the figures (with plots) and report.md into `folder`.
+// loads.csv, loads.sto, summary.yaml, the figures (with plots) and report.md into `folder`, staged
+// and put in place whole (common/output_folder.hpp); an input inside the folder is refused.
 void write_sample_outputs(const SampleStudy& study, const std::filesystem::path& folder,
+                          const SampleOutputOptions& options);
+// The same into a folder the caller staged before the run (and commits: `out.commit()`).
+void write_sample_outputs(const SampleStudy& study, OutputFolder& out,
                           const SampleOutputOptions& options);
 
 }  // namespace jointload::studies

@@ -2,6 +2,7 @@
 // never overwrite an input, and an interrupted run (SIGINT, SIGTERM) leaves nothing new behind.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -90,6 +91,25 @@ TEST(AtomicFile, ATemporaryOfADeadProcessIsRemovedByTheNextWrite) {
   write_csv(root / "a.csv", small_table());
   EXPECT_FALSE(fs::exists(root / ".a.csv.jointload-4194305-abcdef"));
   EXPECT_TRUE(fs::exists(root / ".a.csv.jointload-1-abcdef"));
+  fs::remove_all(root);
+}
+
+TEST(OutputFolder, ACommittedFolderHasAnOrdinaryFoldersMode) {
+  const fs::path root = scratch("folder_mode");
+  {
+    OutputFolder out(root / "results");
+    write(out.path("a.csv"), "1\n");
+    out.commit();
+  }
+  const fs::perms p = fs::status(root / "results").permissions();
+  EXPECT_NE(p & fs::perms::owner_all, fs::perms::none);
+  // The staging folder is 0700 (mkdtemp); a committed set must be readable as any folder the
+  // user creates (umask 022 here: group and others may read and enter it).
+  const mode_t mask = ::umask(022);
+  ::umask(mask);
+  if ((mask & 055) == 0) {
+    EXPECT_NE(p & fs::perms::others_read, fs::perms::none);
+  }
   fs::remove_all(root);
 }
 
