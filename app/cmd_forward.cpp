@@ -3,6 +3,7 @@
 // --sweep -> OUTDIR/sweep.csv (the report's 30 pulses). Everything is computed before any file is
 // written, and the files are staged and put in place as one set (common/output_folder.hpp).
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "lowerlimb/forward_run.hpp"
 #include "report/forward_figures.hpp"
 #include "report/forward_outputs.hpp"
+#include "report/plausibility.hpp"
 #include "report/report.hpp"
 
 namespace jointload::app {
@@ -34,6 +36,7 @@ struct ForwardOptions {
   bool plots = false;
   int threads = 0;
   bool quiet = false;
+  bool strict = false;
 };
 
 lowerlimb::ForwardCase build_case(const ForwardOptions& o) {
@@ -55,6 +58,17 @@ lowerlimb::ForwardCase build_case(const ForwardOptions& o) {
   if (o.hyperextension) c.hyperextension_limit_deg = *o.hyperextension;
   if (o.unilateral) c.unilateral_contact = true;
   if (o.printed_profile) c.model.tibia_profile.c[2] = kTibiaX2CoefficientPrinted;
+  // Every number option is finite ("--dt inf" would be a 0-step "success"); the case's own
+  // plausibility rules (lowerlimb::validate) then apply to the options as to the file.
+  for (const auto& [name, value] : {std::pair{"--dt", o.dt},
+                                    {"--tolerance", o.tolerance},
+                                    {"--end-time", o.end_time},
+                                    {"--amplitude", o.amplitude},
+                                    {"--duration", o.duration},
+                                    {"--moment", o.moment},
+                                    {"--hyperextension-limit", o.hyperextension}})
+    if (value && !std::isfinite(*value))
+      throw InputError(std::string("forward: ") + name + " must be a finite number");
   if (o.dt && !(*o.dt > 0.0)) throw InputError("forward: --dt must be > 0");
   if (o.tolerance && !(*o.tolerance > 0.0)) throw InputError("forward: --tolerance must be > 0");
   if (o.max_iterations && *o.max_iterations < 1)
@@ -86,6 +100,7 @@ void run(const ForwardOptions& o) {
                     << " at t = " << format_number(e.summary.end_time_s) << " s, flexion "
                     << format_number(e.summary.min_flexion_deg) << " deg\n";
         });
+    require_finite(sweep.table, "sweep", {"turning_time_s"});  // NaN: stopped otherwise
     report::write_sweep_csv((out / "sweep.csv").string(), sweep);
     report::RunReport run_report("jointload forward --sweep: the report's 30 pulse responses");
     run_report.add_input(c.source, "base case");
@@ -97,6 +112,9 @@ void run(const ForwardOptions& o) {
   }
   const ForwardRun result = run_forward(c);
   if (!result.ok()) throw NumericalError(result.message);
+  require_finite(result.table, "forward");  // no result file holds a non-finite number
+  const std::vector<std::string> warnings = report::forward_warnings(result);
+  report::handle_warnings(warnings, o.strict, false, std::cerr);
   write_csv(out / "forward.csv", result.table);
   write_sto(out / "forward.sto", result.table, "jointload forward", "t_s", true);
   AtomicFile summary(out / "summary.yaml");
@@ -109,6 +127,7 @@ void run(const ForwardOptions& o) {
                                         " N, t0 = " + format_number(c.pulse.duration_s) + " s");
   run_report.add_parameter("dt_s", format_number(c.dt_s));
   report::add_forward_key_numbers(run_report, result.table);
+  for (const std::string& w : warnings) run_report.add_note("Warning: " + w);
   if (o.plots)
     for (const auto& figure : report::write_forward_figures(result.table, out))
       run_report.add_figure(figure);
@@ -156,6 +175,8 @@ void setup(CLI::App& command) {
       ->check(CLI::NonNegativeNumber);
   command.add_flag("-q,--quiet", options->quiet,
                    "print nothing but warnings and errors (no sweep progress lines)");
+  command.add_flag("--strict", options->strict,
+                   "make warnings errors: energy drift above 1 % of the external work");
   command.callback([options] { run(*options); });
 }
 

@@ -5,8 +5,10 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "common/output.hpp"
 #include "common/output_folder.hpp"
 #include "lowerlimb/inverse_run.hpp"
+#include "report/plausibility.hpp"
 #include "studies/sample_study.hpp"
 
 namespace jointload::app {
@@ -20,6 +22,7 @@ struct InverseOptions {
   bool audit = false;
   bool plots = false;
   bool quiet = false;
+  bool strict = false;
 };
 
 void run(const InverseOptions& o) {
@@ -33,8 +36,15 @@ void run(const InverseOptions& o) {
   options.audit = o.audit;
   const lowerlimb::InverseRun result =
       lowerlimb::run_inverse(loaded.subject, loaded.kinematics, options);
-  for (const std::string& warning : result.result.warnings)
-    std::cerr << "jointload: warning: " << warning << '\n';
+  // One line per kind of doubt; --strict makes the first an error (report/plausibility.hpp).
+  const NumericTable loads = result.result.table();
+  require_finite(loads, "loads");  // before the warnings: an overflow is the one error line
+  std::vector<std::string> warnings = report::run_warnings(result.result, loads);
+  for (std::string& w :
+       report::fitted_range_warnings(loads, loaded.kinematics.fitted_min_flexion_deg(),
+                                     loaded.kinematics.fitted_max_flexion_deg()))
+    warnings.push_back(std::move(w));
+  report::handle_warnings(warnings, o.strict, false, std::cerr);
   // The same writer as `jointload study sample`: loads.csv/.sto, summary.yaml, (audit), figures
   // with --plots, and report.md.
   studies::SampleStudy study{loaded.subject, result, 0.0};
@@ -42,6 +52,7 @@ void run(const InverseOptions& o) {
   output.plots = o.plots;
   output.thesis_reference = o.subject.empty() && o.parameters.empty();  // the bundled inputs
   output.command = "jointload inverse";
+  output.warnings = warnings;
   studies::write_sample_outputs(study, out, output);
   out.commit();
   if (o.quiet) return;
@@ -69,6 +80,9 @@ void setup(CLI::App& command) {
                      "parameter YAML deep-merged over the bundled defaults (replaces the "
                      "subject's `parameters:`)");
   command.add_flag("-q,--quiet", options->quiet, "print nothing but warnings and errors");
+  command.add_flag("--strict", options->strict,
+                   "make warnings errors: flexion outside the fitted range, loads beyond 20 BW, "
+                   "ill-conditioned frames (condition estimate > 1e8)");
   command.callback([options] { run(*options); });
 }
 

@@ -1,5 +1,6 @@
 // jointload kane MODEL.yaml MOTION.csv -o OUT: any described model (model/description.hpp) solved
 // frame by frame from a motion table (model/motion_table.hpp), with the Newton-Euler audit.
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -12,6 +13,7 @@
 #include "model/compile.hpp"
 #include "model/motion_table.hpp"
 #include "model/solve.hpp"
+#include "report/plausibility.hpp"
 #include "report/report.hpp"
 #include "report/run_outputs.hpp"
 
@@ -25,10 +27,12 @@ struct KaneOptions {
   double body_weight_N = 0.0;
   bool audit = false;
   bool quiet = false;
+  bool strict = false;
 };
 
 void run(const KaneOptions& o) {
-  if (o.body_weight_N < 0.0) throw InputError("--body-weight: must be > 0 (N)");
+  if (!(o.body_weight_N >= 0.0) || !std::isfinite(o.body_weight_N))
+    throw InputError("--body-weight: must be a finite weight > 0 (N)");
   OutputFolder out(o.output);
   out.protect_input(o.model);
   out.protect_input(o.motion);
@@ -41,9 +45,11 @@ void run(const KaneOptions& o) {
   options.audit = o.audit;
   options.body_weight_N = o.body_weight_N;
   const model::RunResult result = model::run_frames(m, model::motion_table_times(table), options);
-  if (!o.quiet)
-    for (const std::string& warning : result.warnings)
-      std::cerr << "jointload: warning: " << warning << '\n';
+  // One line per kind of doubt; --strict makes the first an error (report/plausibility.hpp).
+  const NumericTable loads = result.table();
+  require_finite(loads, "loads");  // before the warnings: an overflow is the one error line
+  const std::vector<std::string> warnings = report::run_warnings(result, loads);
+  report::handle_warnings(warnings, o.strict, o.quiet, std::cerr);
 
   report::RunOutputInfo info;
   info.heading = "jointload kane: peak of every loads.csv column (" + m.title + ")";
@@ -65,6 +71,7 @@ void run(const KaneOptions& o) {
   run_report.add_parameter("largest condition estimate",
                            format_number(result.max_condition_estimate));
   for (const std::string& w : result.warnings) run_report.add_note("Warning: " + w);
+  for (const std::string& w : warnings) run_report.add_note("Warning: " + w);
   run_report.add_output(out.staging() / "loads.csv", "every output column per frame");
   run_report.add_output(out.staging() / "loads.sto", "the same as an OpenSim storage file");
   run_report.add_output(out.staging() / "summary.yaml",
@@ -102,6 +109,9 @@ void setup(CLI::App& command) {
   command.add_flag("--audit", o->audit,
                    "also write audit_bodies.csv and audit_loads.csv for a Newton-Euler check");
   command.add_flag("-q,--quiet", o->quiet, "no progress or warnings on the terminal");
+  command.add_flag("--strict", o->strict,
+                   "make warnings errors: ill-conditioned frames (condition estimate > 1e8), "
+                   "with --body-weight loads beyond 20 BW");
   command.callback([o] { run(*o); });
 }
 

@@ -133,7 +133,7 @@ std::vector<double> NumericTable::column(const std::string& name) const {
     for (const auto& row : rows) out.push_back(row[c]);
     return out;
   }
-  throw std::out_of_range("no column '" + name + "'");
+  throw InputError("missing column '" + name + "'");  // the same error as Table::require_column
 }
 
 std::string format_number(double value) {

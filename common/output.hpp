@@ -44,8 +44,9 @@ struct NumericTable {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
 
-  void add_row(std::vector<double> row);                      // asserts the width
-  std::vector<double> column(const std::string& name) const;  // throws std::out_of_range
+  void add_row(std::vector<double> row);  // asserts the width
+  // Throws InputError "missing column 'name'" (as Table::require_column) when absent.
+  std::vector<double> column(const std::string& name) const;
 };
 
 std::string format_number(double value);

@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include <yaml-cpp/yaml.h>
-
 #include "common/error.hpp"
 #include "common/table.hpp"
-#include "common/yaml_file.hpp"
+#include "common/yaml_reader.hpp"
 #include "kinematics_input/opensim_storage.hpp"
 
 namespace jointload::kin {
@@ -23,47 +21,27 @@ ChannelPolynomial to_channel_polynomial(const std::vector<double>& coefficients)
   return p;
 }
 
-// Reads the fitted-kinematics YAML written by write_fitted_yaml (fit_report.hpp).
-struct YamlReader {
-  const std::string& source;
+// The fields write_fit_fields (fit_report.hpp) writes for one fit. The reader uses degree and
+// coefficients; the rest documents the fit and is known, so only a misspelt key is an error.
+void mark_fit_statistics(const YamlNode& node) {
+  for (const char* key : {"standard_errors", "ci95", "sigma", "r2", "percent_accuracy", "points",
+                          "dof", "pinned_at_zero", "target_r2_reached"})
+    node.has(key);
+}
 
-  [[noreturn]] void fail(const std::string& field, const YAML::Node& node,
-                         const std::string& what) const {
-    const long line = node.IsDefined() ? node.Mark().line + 1 : 0;
-    throw InputError(location(source, line, field) + what);
-  }
-  double number(const std::string& field, const YAML::Node& node) const {
-    double value = 0.0;
-    if (!node.IsDefined() || node.IsNull()) fail(field, node, "missing");
-    if (!node.IsScalar() || !parse_double(node.as<std::string>(), value))
-      fail(field, node, "expected a finite number");
-    return value;
-  }
-  std::string text(const std::string& field, const YAML::Node& node) const {
-    if (!node.IsDefined() || node.IsNull()) fail(field, node, "missing");
-    if (!node.IsScalar()) fail(field, node, "expected a text value");
-    return node.as<std::string>();
-  }
-  ChannelPolynomial polynomial(const std::string& field, const YAML::Node& node) const {
-    if (!node.IsDefined() || !node.IsMap()) fail(field, node, "missing or not a mapping");
-    const YAML::Node list = node["coefficients"];
-    const std::string list_field = field + ".coefficients";
-    if (!list.IsDefined() || !list.IsSequence() || list.size() == 0)
-      fail(list_field, list.IsDefined() ? list : node, "expected a list of numbers, c0 first");
-    if (list.size() > kMaxPolynomialDegree + 1)
-      fail(list_field, list,
-           "more than " + std::to_string(kMaxPolynomialDegree + 1) + " coefficients");
-    std::vector<double> c;
-    for (std::size_t k = 0; k < list.size(); ++k)
-      c.push_back(number(list_field + "[" + std::to_string(k) + "]", list[k]));
-    const YAML::Node degree = node["degree"];
-    if (degree.IsDefined() &&
-        number(field + ".degree", degree) != static_cast<double>(c.size() - 1))
-      fail(field + ".degree", degree,
-           "does not match the " + std::to_string(c.size()) + " coefficients");
-    return to_channel_polynomial(c);
-  }
-};
+ChannelPolynomial read_polynomial(const YamlNode& node) {
+  if (!node.is_map()) node.fail("expected a mapping with degree and coefficients");
+  const YamlNode list = node.child("coefficients");
+  if (!list.is_sequence() || list.size() == 0) list.fail("expected a list of numbers, c0 first");
+  if (list.size() > kMaxPolynomialDegree + 1)
+    list.fail("more than " + std::to_string(kMaxPolynomialDegree + 1) + " coefficients");
+  const std::vector<double> c = list.numbers();
+  if (const auto degree = node.optional("degree");
+      degree && degree->integer() != static_cast<long>(c.size()) - 1)
+    degree->fail("does not match the " + std::to_string(c.size()) + " coefficients");
+  mark_fit_statistics(node);
+  return to_channel_polynomial(c);
+}
 
 }  // namespace
 
@@ -123,46 +101,47 @@ FittedKinematics FittedKinematics::from_registration(const RegistrationTable& ta
 
 FittedKinematics FittedKinematics::from_fitted_yaml(const std::string& path,
                                                     double max_flexion_deg) {
-  const YAML::Node root = load_yaml_file(path);
-  const YamlReader in{path};
-  if (!root.IsMap()) throw InputError(location(path) + "expected a fitted-kinematics mapping");
-  const YAML::Node channels = root["channels"];
-  if (!channels.IsDefined() || !channels.IsMap())
-    in.fail("channels", channels.IsDefined() ? channels : root, "missing or not a mapping");
+  const YamlDocument doc = YamlDocument::load(path);
+  const YamlNode root = doc.root();
+  if (!root.is_map()) root.fail("expected a fitted-kinematics mapping");
+  if (const auto format = root.optional("format");
+      format && format->text() != "jointload-fitted-kinematics-1")
+    format->fail("'" + format->text() + "' is not jointload-fitted-kinematics-1");
+  for (const char* key : {"source", "subject", "options", "abscissa"})
+    root.has(key);  // written by `jointload fit` to document the run
+  const YamlNode channels = root.child("channels");
+  if (!channels.is_map()) channels.fail("expected a mapping of channel name to a fit");
   FittedKinematics k;
-  for (const Channel c : kAllChannels) {
-    const std::string field = std::string("channels.") + column_name(c);
-    const YAML::Node node = channels[column_name(c)];
-    if (!node.IsDefined()) in.fail(field, channels, "missing");
-    k.polynomials_[index(c)] = in.polynomial(field, node);
+  for (const Channel c : kAllChannels)
+    k.polynomials_[index(c)] = read_polynomial(channels.child(column_name(c)));
+  // Optional extra channels `jointload fit` writes (not used by the model).
+  for (const char* extra : {"contact_medial_ml_mm", "contact_lateral_ml_mm"})
+    if (const auto node = channels.optional(extra)) read_polynomial(*node);
+  if (const auto range = root.optional("flexion_range_deg")) {
+    if (!range->is_sequence() || range->size() != 2) range->fail("expected [low, high]");
+    k.fitted_min_deg_ = range->at(0).number();
+    k.fitted_max_deg_ = range->at(1).number();
+    if (!(k.fitted_min_deg_ < k.fitted_max_deg_)) range->fail("low must be below high");
   }
-  const YAML::Node range = root["flexion_range_deg"];
-  if (range.IsDefined()) {
-    if (!range.IsSequence() || range.size() != 2)
-      in.fail("flexion_range_deg", range, "expected [low, high]");
-    k.fitted_min_deg_ = in.number("flexion_range_deg[0]", range[0]);
-    k.fitted_max_deg_ = in.number("flexion_range_deg[1]", range[1]);
-  }
-  const YAML::Node temporal = root["temporal"];
-  if (!temporal.IsDefined() || !temporal.IsMap())
-    in.fail("temporal", temporal.IsDefined() ? temporal : root, "missing or not a mapping");
-  const std::string kind = in.text("temporal.kind", temporal["kind"]);
-  if (kind == "deep_knee_bend") {
+  const YamlNode temporal = root.child("temporal");
+  if (!temporal.is_map()) temporal.fail("expected a mapping with kind");
+  const YamlNode kind = temporal.child("kind");
+  if (kind.text() == "deep_knee_bend") {
     k.temporal_kind_ = TemporalKind::DeepKneeBend;
-    k.max_flexion_deg_ = in.number("temporal.max_flexion_deg", temporal["max_flexion_deg"]);
-  } else if (kind == "polynomial") {
+    k.max_flexion_deg_ = temporal.number("max_flexion_deg");
+  } else if (kind.text() == "polynomial") {
     k.temporal_kind_ = TemporalKind::FittedPolynomial;
-    k.temporal_ = in.polynomial("temporal", temporal);
-    k.time_span_s_ = in.number("temporal.time_span_s", temporal["time_span_s"]);
-    const YAML::Node beta = temporal["max_flexion_deg"];
-    k.max_flexion_deg_ = beta.IsDefined() ? in.number("temporal.max_flexion_deg", beta) : 0.0;
+    temporal.has("abscissa");
+    k.temporal_ = read_polynomial(temporal);
+    k.time_span_s_ = temporal.positive("time_span_s");
+    k.max_flexion_deg_ = temporal.number_or("max_flexion_deg", 0.0);
   } else {
-    in.fail("temporal.kind", temporal["kind"],
-            "'" + kind + "' is not deep_knee_bend or polynomial");
+    kind.fail("'" + kind.text() + "' is not deep_knee_bend or polynomial");
   }
   if (max_flexion_deg > 0.0) k.max_flexion_deg_ = max_flexion_deg;
   if (k.temporal_kind_ == TemporalKind::DeepKneeBend && !(k.max_flexion_deg_ > 0.0))
-    in.fail("temporal.max_flexion_deg", temporal, "must be positive");
+    temporal.child("max_flexion_deg").fail("must be positive");
+  doc.check_unknown_keys();
   return k;
 }
 

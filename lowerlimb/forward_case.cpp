@@ -1,193 +1,101 @@
 #include "lowerlimb/forward_case.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <filesystem>
 
 #include "common/error.hpp"
 #include "common/output.hpp"
-#include "common/yaml_file.hpp"
+#include "common/yaml_reader.hpp"
 
 namespace jointload::lowerlimb {
 namespace {
 
-// Field access with messages "FILE:LINE: 'a.b': ...".
-class CaseReader {
- public:
-  explicit CaseReader(std::string file) : file_(std::move(file)) {}
+Polynomial read_polynomial(const YamlNode& node) {
+  if (!node.is_sequence() || node.size() < 2 ||
+      node.size() > static_cast<std::size_t>(Polynomial::kMaxDegree + 1))
+    node.fail("expected a list of 2 to " + std::to_string(Polynomial::kMaxDegree + 1) +
+              " coefficients (x^0 first)");
+  const std::vector<double> c = node.numbers();
+  Polynomial polynomial;
+  polynomial.degree = static_cast<int>(c.size()) - 1;
+  for (std::size_t i = 0; i < c.size(); ++i) polynomial.c[i] = c[i];
+  return polynomial;
+}
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
-                         const std::string& what) const {
-    const long line = node.IsDefined() ? static_cast<long>(node.Mark().line) + 1 : 0;
-    throw InputError(location(file_, line > 0 ? line : 0, field) + what);
-  }
+Eigen::Vector2d read_point(const YamlNode& node) {
+  const std::vector<double> p = node.is_sequence() ? node.numbers() : std::vector<double>{};
+  if (p.size() != 2) node.fail("expected [x, y] in metres");
+  return Eigen::Vector2d(p[0], p[1]);
+}
 
-  YAML::Node map(const YAML::Node& parent, const std::string& key, const std::string& field) const {
-    const YAML::Node node = parent[key];
-    if (!node) fail(parent, field, "missing field");
-    if (!node.IsMap()) fail(node, field, "expected a mapping");
-    return node;
-  }
-
-  double number(const YAML::Node& parent, const std::string& key, const std::string& field) const {
-    const YAML::Node node = parent[key];
-    if (!node) fail(parent, field, "missing field");
-    return number(node, field);
-  }
-
-  double number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected a number");
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, field, "expected a number, got '" + node.Scalar() + "'");
-    }
-    if (!std::isfinite(value)) fail(node, field, "expected a finite number");
-    return value;
-  }
-
-  int integer(const YAML::Node& parent, const std::string& key, const std::string& field) const {
-    const YAML::Node node = parent[key];
-    if (!node) fail(parent, field, "missing field");
-    if (!node.IsScalar()) fail(node, field, "expected an integer");
-    try {
-      return node.as<int>();
-    } catch (const YAML::Exception&) {
-      fail(node, field, "expected an integer, got '" + node.Scalar() + "'");
-    }
-  }
-
-  std::string text(const YAML::Node& parent, const std::string& key,
-                   const std::string& field) const {
-    const YAML::Node node = parent[key];
-    if (!node) fail(parent, field, "missing field");
-    if (!node.IsScalar()) fail(node, field, "expected text");
-    return node.Scalar();
-  }
-
-  Polynomial polynomial(const YAML::Node& parent, const std::string& key,
-                        const std::string& field) const {
-    const YAML::Node node = parent[key];
-    if (!node) fail(parent, field, "missing field");
-    if (!node.IsSequence() || node.size() < 2 ||
-        node.size() > static_cast<std::size_t>(Polynomial::kMaxDegree + 1))
-      fail(node, field,
-           "expected a list of 2 to " + std::to_string(Polynomial::kMaxDegree + 1) +
-               " coefficients (x^0 first)");
-    Polynomial polynomial;
-    polynomial.degree = static_cast<int>(node.size()) - 1;
-    for (std::size_t i = 0; i < node.size(); ++i)
-      polynomial.c[i] = number(node[i], field + "[" + std::to_string(i) + "]");
-    return polynomial;
-  }
-
-  Eigen::Vector2d point(const YAML::Node& parent, const std::string& key,
-                        const std::string& field) const {
-    const YAML::Node node = parent[key];
-    if (!node) fail(parent, field, "missing field");
-    if (!node.IsSequence() || node.size() != 2) fail(node, field, "expected [x, y] in metres");
-    return Eigen::Vector2d(number(node[0], field + "[0]"), number(node[1], field + "[1]"));
-  }
-
- private:
-  std::string file_;
-};
+YamlNode map_child(const YamlNode& parent, const std::string& key) {
+  const YamlNode node = parent.child(key);
+  if (!node.is_map()) node.fail("expected a mapping");
+  return node;
+}
 
 }  // namespace
 
+// Every key is read through common/yaml_reader.hpp: a misspelt or unknown key ("contakt") is an
+// error naming the closest valid one, and a key given twice is an error.
 ForwardCase read_forward_case(const std::string& path) {
-  const YAML::Node root = load_yaml_file(path);
-  const CaseReader in(path);
-  if (!root.IsMap()) in.fail(root, "", "expected a mapping at the top level");
+  const YamlDocument doc = YamlDocument::load(path);
+  const YamlNode root = doc.root();
+  if (!root.is_map()) root.fail("expected a mapping at the top level");
   ForwardCase out;
   out.source = path;
 
-  const YAML::Node model = in.map(root, "model", "model");
-  out.model.femur_profile = in.polynomial(model, "femur_profile", "model.femur_profile");
-  out.model.tibia_profile = in.polynomial(model, "tibia_profile", "model.tibia_profile");
-  out.model.tibia_mass_kg = in.number(model, "tibia_mass_kg", "model.tibia_mass_kg");
-  out.model.tibia_inertia_kgm2 = in.number(model, "tibia_inertia_kgm2", "model.tibia_inertia_kgm2");
-  const YAML::Node ligaments = in.map(model, "ligaments", "model.ligaments");
-  if (ligaments.size() != kLigamentCount)
-    in.fail(ligaments, "model.ligaments", "expected exactly the four springs MC, LC, AC, PC");
+  const YamlNode model = map_child(root, "model");
+  out.model.femur_profile = read_polynomial(model.child("femur_profile"));
+  out.model.tibia_profile = read_polynomial(model.child("tibia_profile"));
+  out.model.tibia_mass_kg = model.positive("tibia_mass_kg");
+  out.model.tibia_inertia_kgm2 = model.positive("tibia_inertia_kgm2");
+  const YamlNode ligaments = map_child(model, "ligaments");
   for (int j = 0; j < kLigamentCount; ++j) {
-    const std::string name = kLigamentNames[j];
-    const std::string field = "model.ligaments." + name;
-    const YAML::Node spring = in.map(ligaments, name, field);
+    const YamlNode spring = map_child(ligaments, kLigamentNames[j]);
     LigamentSpring& s = out.model.ligaments[j];
-    s.tibia_insertion = in.point(spring, "tibia", field + ".tibia");
-    s.femur_origin = in.point(spring, "femur", field + ".femur");
-    s.stiffness_N_per_m2 = in.number(spring, "stiffness_N_per_m2", field + ".stiffness_N_per_m2");
-    if (!(s.stiffness_N_per_m2 >= 0.0))
-      in.fail(spring["stiffness_N_per_m2"], field + ".stiffness_N_per_m2", "must be >= 0");
-  }
-  if (!(out.model.tibia_mass_kg > 0.0))
-    in.fail(model["tibia_mass_kg"], "model.tibia_mass_kg", "must be > 0");
-  if (!(out.model.tibia_inertia_kgm2 > 0.0))
-    in.fail(model["tibia_inertia_kgm2"], "model.tibia_inertia_kgm2", "must be > 0");
-
-  const YAML::Node contact0 = in.map(root, "initial_contact", "initial_contact");
-  out.initial_xc_m = in.number(contact0, "femur_x_m", "initial_contact.femur_x_m");
-  out.initial_xpc_m = in.number(contact0, "tibia_x_m", "initial_contact.tibia_x_m");
-
-  const YAML::Node load = in.map(root, "load", "load");
-  const std::string shape = in.text(load, "shape", "load.shape");
-  if (shape == "rect")
-    out.pulse.shape = PulseShape::Rectangular;
-  else if (shape == "sine")
-    out.pulse.shape = PulseShape::DecayingSine;
-  else
-    in.fail(load["shape"], "load.shape", "expected rect or sine, got '" + shape + "'");
-  out.pulse.amplitude_N = in.number(load, "amplitude_N", "load.amplitude_N");
-  out.pulse.duration_s = in.number(load, "duration_s", "load.duration_s");
-  if (!(out.pulse.duration_s > 0.0)) in.fail(load["duration_s"], "load.duration_s", "must be > 0");
-  out.pulse.moment_Nm = load["moment_Nm"] ? in.number(load, "moment_Nm", "load.moment_Nm") : 0.0;
-
-  const std::string contact = in.text(root, "contact", "contact");
-  if (contact == "bilateral")
-    out.unilateral_contact = false;
-  else if (contact == "unilateral")
-    out.unilateral_contact = true;
-  else
-    in.fail(root["contact"], "contact", "expected bilateral or unilateral, got '" + contact + "'");
-
-  const YAML::Node solver = in.map(root, "solver", "solver");
-  out.dt_s = in.number(solver, "dt_s", "solver.dt_s");
-  if (!(out.dt_s > 0.0)) in.fail(solver["dt_s"], "solver.dt_s", "must be > 0");
-  out.newton.increment_tolerance = in.number(solver, "tolerance", "solver.tolerance");
-  if (!(out.newton.increment_tolerance > 0.0))
-    in.fail(solver["tolerance"], "solver.tolerance", "must be > 0");
-  if (solver["residual_tolerance"]) {
-    out.newton.residual_tolerance =
-        in.number(solver, "residual_tolerance", "solver.residual_tolerance");
-    if (!(out.newton.residual_tolerance > 0.0))
-      in.fail(solver["residual_tolerance"], "solver.residual_tolerance", "must be > 0");
-  }
-  out.newton.max_iterations = in.integer(solver, "max_iterations", "solver.max_iterations");
-  if (out.newton.max_iterations < 1)
-    in.fail(solver["max_iterations"], "solver.max_iterations", "must be >= 1");
-  if (solver["max_halvings"]) {
-    out.newton.max_halvings = in.integer(solver, "max_halvings", "solver.max_halvings");
-    if (out.newton.max_halvings < 0 || out.newton.max_halvings > 30)
-      in.fail(solver["max_halvings"], "solver.max_halvings", "must be in 0..30");
+    s.tibia_insertion = read_point(spring.child("tibia"));
+    s.femur_origin = read_point(spring.child("femur"));
+    s.stiffness_N_per_m2 = spring.non_negative("stiffness_N_per_m2");
   }
 
-  const YAML::Node stop = in.map(root, "stop", "stop");
-  const std::string rule = in.text(stop, "rule", "stop.rule");
-  if (rule == "turning_point")
-    out.stop_rule = StopRule::TurningPoint;
-  else if (rule == "end_time")
-    out.stop_rule = StopRule::EndTime;
-  else
-    in.fail(stop["rule"], "stop.rule", "expected turning_point or end_time, got '" + rule + "'");
-  out.turning_point_after_s =
-      in.number(stop, "turning_point_after_s", "stop.turning_point_after_s");
-  out.end_time_s = in.number(stop, "end_time_s", "stop.end_time_s");
-  if (stop["hyperextension_limit_deg"] && !stop["hyperextension_limit_deg"].IsNull())
-    out.hyperextension_limit_deg =
-        in.number(stop, "hyperextension_limit_deg", "stop.hyperextension_limit_deg");
+  const YamlNode contact0 = map_child(root, "initial_contact");
+  out.initial_xc_m = contact0.number("femur_x_m");
+  out.initial_xpc_m = contact0.number("tibia_x_m");
+
+  const YamlNode load = map_child(root, "load");
+  out.pulse.shape = load.choice<PulseShape>(
+      "shape", {{"rect", PulseShape::Rectangular}, {"sine", PulseShape::DecayingSine}});
+  out.pulse.amplitude_N = load.number("amplitude_N");
+  out.pulse.duration_s = load.positive("duration_s");
+  out.pulse.moment_Nm = load.number_or("moment_Nm", 0.0);
+
+  out.unilateral_contact =
+      root.choice<bool>("contact", {{"bilateral", false}, {"unilateral", true}});
+
+  const YamlNode solver = map_child(root, "solver");
+  out.dt_s = solver.positive("dt_s");
+  out.newton.increment_tolerance = solver.positive("tolerance");
+  if (const auto r = solver.optional("residual_tolerance"))
+    out.newton.residual_tolerance = r->positive();
+  const YamlNode iterations = solver.child("max_iterations");
+  const long max_iterations = iterations.integer();
+  if (max_iterations < 1 || max_iterations > 1000000) iterations.fail("must be in 1..1000000");
+  out.newton.max_iterations = static_cast<int>(max_iterations);
+  if (const auto h = solver.optional("max_halvings")) {
+    const long halvings = h->integer();
+    if (halvings < 0 || halvings > 30) h->fail("must be in 0..30");
+    out.newton.max_halvings = static_cast<int>(halvings);
+  }
+
+  const YamlNode stop = map_child(root, "stop");
+  out.stop_rule = stop.choice<StopRule>(
+      "rule", {{"turning_point", StopRule::TurningPoint}, {"end_time", StopRule::EndTime}});
+  out.turning_point_after_s = stop.number("turning_point_after_s");
+  out.end_time_s = stop.positive("end_time_s");
+  if (const auto limit = stop.optional("hyperextension_limit_deg"))
+    out.hyperextension_limit_deg = limit->number();
+  doc.check_unknown_keys();
   validate(out);
   return out;
 }
@@ -196,8 +104,15 @@ void validate(const ForwardCase& c) {
   const auto bad = [&](const std::string& field, const std::string& what) {
     throw InputError(location(c.source, 0, field) + what);
   };
-  if (!(c.dt_s > 0.0)) bad("solver.dt_s", "must be > 0");
-  if (!(c.end_time_s > 0.0)) bad("stop.end_time_s", "must be > 0");
+  if (!(c.dt_s > 0.0) || !std::isfinite(c.dt_s)) bad("solver.dt_s", "must be a finite time > 0");
+  if (!(c.dt_s < c.end_time_s))
+    bad("solver.dt_s", "must be below stop.end_time_s (" + format_number(c.end_time_s) +
+                           " s), or the run has no step");
+  if (!(c.dt_s <= c.pulse.duration_s))
+    bad("solver.dt_s", "must not exceed the pulse duration load.duration_s (" +
+                           format_number(c.pulse.duration_s) + " s)");
+  if (!(c.end_time_s > 0.0) || !std::isfinite(c.end_time_s))
+    bad("stop.end_time_s", "must be a finite time > 0");
   if (c.end_time_s / c.dt_s > 5e7) bad("solver.dt_s", "more than 5e7 steps to stop.end_time_s");
   if (!(c.pulse.duration_s > 0.0)) bad("load.duration_s", "must be > 0");
   if (!(c.newton.increment_tolerance > 0.0)) bad("solver.tolerance", "must be > 0");

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/error.hpp"
+
 namespace jointload::report {
 
 namespace {
@@ -20,7 +22,7 @@ std::vector<double> column(const NumericTable& table, const std::string& name, d
     std::vector<double> values = table.column(name);
     for (double& v : values) v *= scale;
     return values;
-  } catch (const std::out_of_range&) {
+  } catch (const InputError&) {
     throw std::invalid_argument("forward result table has no column '" + name + "'");
   }
 }

@@ -39,6 +39,13 @@ void write_audit_csv(const std::filesystem::path& path, const NumericTable& tabl
 void write_run_outputs(const model::RunResult& result, const RunOutputInfo& info,
                        const std::filesystem::path& folder) {
   const NumericTable loads = result.table();
+  // No result file holds a non-finite number: an overflow is an error naming frame and quantity.
+  require_finite(loads, "loads");
+  if (!result.audit_bodies.columns.empty()) {
+    require_finite(result.audit_bodies, "audit_bodies");
+    require_finite(result.audit_loads, "audit_loads");
+  }
+  require_finite(result.max_condition_estimate, "largest condition estimate");
   std::vector<std::vector<double>> located;
   for (const std::string& name : info.located_by) located.push_back(loads.column(name));
   YamlWriter y;

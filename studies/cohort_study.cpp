@@ -1,7 +1,5 @@
 #include "studies/cohort_study.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -13,7 +11,7 @@
 #include "common/peaks.hpp"
 #include "common/progress.hpp"
 #include "common/table.hpp"
-#include "common/yaml_file.hpp"
+#include "common/yaml_reader.hpp"
 #include "lowerlimb/inverse_run.hpp"
 #include "report/report.hpp"
 #include "studies/sample_study.hpp"
@@ -23,19 +21,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-long line_of(const YAML::Node& node) { return node.IsDefined() ? node.Mark().line + 1 : 0; }
-
 std::string resolve(const fs::path& folder, const std::string& path) {
   const fs::path p(path);
   if (p.is_absolute() || folder.empty()) return p.lexically_normal().string();
   return (folder / p).lexically_normal().string();
-}
-
-std::string scalar_text(const std::string& source, const YAML::Node& node,
-                        const std::string& field) {
-  if (!node.IsScalar() || node.as<std::string>().empty())
-    throw InputError(location(source, line_of(node), field) + "expected a non-empty text value");
-  return node.as<std::string>();
 }
 
 // A CSV table of text cells (subjects.csv has names and numbers). Cells holding a comma, a quote
@@ -78,77 +67,59 @@ std::string without_unit(const std::string& label) {
   return open == std::string::npos || label.back() != ')' ? label : label.substr(0, open);
 }
 
-double scalar_number(const std::string& source, const YAML::Node& node, const std::string& field) {
-  double value = 0.0;
-  if (!node.IsScalar() || !parse_double(node.as<std::string>(), value))
-    throw InputError(location(source, line_of(node), field) + "expected a finite number");
-  return value;
-}
-
 }  // namespace
 
 Cohort read_cohort(const std::string& path) {
-  const YAML::Node root = load_yaml_file(path);
-  if (!root.IsMap()) throw InputError(location(path) + "expected a YAML mapping of fields");
+  const YamlDocument doc = YamlDocument::load(path);
+  const YamlNode root = doc.root();
+  if (!root.is_map()) root.fail("expected a YAML mapping of fields");
   const fs::path folder = fs::path(path).parent_path();
   Cohort cohort;
   cohort.source_file = path;
 
-  const YAML::Node name = root["name"];
-  if (!name.IsDefined() || name.IsNull()) throw InputError(location(path, 0, "name") + "missing");
-  cohort.name = scalar_text(path, name, "name");
-  if (const YAML::Node d = root["description"]; d.IsDefined() && !d.IsNull())
-    cohort.description = scalar_text(path, d, "description");
-  if (const YAML::Node m = root["metric"]; m.IsDefined() && !m.IsNull())
-    cohort.metric = scalar_text(path, m, "metric");
-  if (const YAML::Node r = root["flexion_range_deg"]; r.IsDefined() && !r.IsNull()) {
-    if (!r.IsSequence() || r.size() != 2)
-      throw InputError(location(path, line_of(r), "flexion_range_deg") +
-                       "expected [min, max] in degrees");
-    cohort.flexion_min_deg = scalar_number(path, r[0], "flexion_range_deg");
-    cohort.flexion_max_deg = scalar_number(path, r[1], "flexion_range_deg");
-    if (!(cohort.flexion_min_deg < cohort.flexion_max_deg))
-      throw InputError(location(path, line_of(r), "flexion_range_deg") + "min must be below max");
+  const auto non_empty_text = [](const YamlNode& node) {
+    const std::string text = node.text();
+    if (text.empty()) node.fail("expected a non-empty text value");
+    return text;
+  };
+  cohort.name = non_empty_text(root.child("name"));
+  if (const auto d = root.optional("description")) cohort.description = non_empty_text(*d);
+  if (const auto m = root.optional("metric")) cohort.metric = non_empty_text(*m);
+  if (const auto r = root.optional("flexion_range_deg")) {
+    if (!r->is_sequence() || r->size() != 2) r->fail("expected [min, max] in degrees");
+    cohort.flexion_min_deg = r->at(0).number();
+    cohort.flexion_max_deg = r->at(1).number();
+    if (!(cohort.flexion_min_deg < cohort.flexion_max_deg)) r->fail("min must be below max");
   }
 
-  const YAML::Node groups = root["groups"];
-  if (!groups.IsDefined() || groups.IsNull())
-    throw InputError(location(path, 0, "groups") + "missing");
-  if (!groups.IsMap())
-    throw InputError(location(path, line_of(groups), "groups") +
-                     "expected a mapping of group name to a list of subject YAML files");
+  const YamlNode groups = root.child("groups");
+  if (!groups.is_map())
+    groups.fail("expected a mapping of group name to a list of subject YAML files");
   std::set<std::string> seen_files;
-  for (const auto& entry : groups) {
+  for (const auto& [name, list] : groups.entries()) {
     CohortGroup group;
-    group.name = scalar_text(path, entry.first, "groups");
-    const std::string field = "groups." + group.name;
-    const YAML::Node list = entry.second;
-    if (!list.IsSequence() || list.size() == 0)
-      throw InputError(location(path, line_of(list), field) +
-                       "expected a non-empty list of subject YAML files");
-    for (const YAML::Node& item : list) {
-      const std::string file = resolve(folder, scalar_text(path, item, field));
+    group.name = name;
+    if (group.name.empty()) groups.fail("a group name is empty");
+    if (!list.is_sequence() || list.size() == 0)
+      list.fail("expected a non-empty list of subject YAML files");
+    for (const YamlNode& item : list.items()) {
+      const std::string file = resolve(folder, non_empty_text(item));
       // error_code overloads: a name the file system refuses (too long, say) is a missing file.
       std::error_code error;
       if (!fs::is_regular_file(file, error))
-        throw InputError(location(path, line_of(item), field) + "subject file '" + file +
-                         "' does not exist");
+        item.fail("subject file '" + file + "' does not exist");
       const fs::path canonical = fs::weakly_canonical(file, error);
-      if (error)
-        throw InputError(location(path, line_of(item), field) + "subject file '" + file +
-                         "' cannot be resolved: " + error.message());
+      if (error) item.fail("subject file '" + file + "' cannot be resolved: " + error.message());
       if (!seen_files.insert(canonical.string()).second)
-        throw InputError(location(path, line_of(item), field) + "subject file '" + file +
-                         "' is listed twice");
+        item.fail("subject file '" + file + "' is listed twice");
       group.subject_files.push_back(file);
     }
     if (group.subject_files.size() < 2)
-      throw InputError(location(path, line_of(list), field) +
-                       "a group needs at least 2 subjects for the statistics");
+      list.fail("a group needs at least 2 subjects for the statistics");
     cohort.groups.push_back(std::move(group));
   }
-  if (cohort.groups.size() < 2)
-    throw InputError(location(path, line_of(groups), "groups") + "at least 2 groups are needed");
+  if (cohort.groups.size() < 2) groups.fail("at least 2 groups are needed");
+  doc.check_unknown_keys();
   return cohort;
 }
 

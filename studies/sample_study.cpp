@@ -52,6 +52,7 @@ void write_sample_outputs(const SampleStudy& study, OutputFolder& out,
     run_report.add_note("Provenance: " + study.subject.provenance);
   report::add_inverse_key_numbers(run_report, loads, options.thesis_reference);
   for (const std::string& w : study.run.result.warnings) run_report.add_note("Warning: " + w);
+  for (const std::string& w : options.warnings) run_report.add_note("Warning: " + w);
   report::write_inverse_outputs(study.run, study.subject, folder);
   if (options.plots)
     for (const plot::WrittenFigure& f :

@@ -46,6 +46,7 @@ struct SampleOutputOptions {
   plot::FigureOptions figure;
   bool thesis_reference = false;  // the bundled sample normal subject: Outten 3.1's numbers
   std::string command = "jointload study sample";  // names the run in report.md's title
+  std::vector<std::string> warnings;  // report/plausibility.hpp lines, listed in report.md
 };
 
 // loads.csv, loads.sto, summary.yaml, the figures (with plots) and report.md into `folder`, staged

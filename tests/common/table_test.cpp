@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -58,6 +59,25 @@ TEST(Output, NumbersRoundTripAndFilesAreAtomic) {
   const Table back_table = parse_csv(read_text_file((dir / "a.sto").string()).substr(0), "a.sto");
   EXPECT_FALSE(back_table.columns.empty());
   std::filesystem::remove_all(dir);
+}
+
+// Issue 16: a missing column is one exception type and message, whichever table it is asked of.
+TEST(Output, AMissingColumnIsTheSameInputErrorForEveryTable) {
+  NumericTable numbers{{"t_s", "x_m"}, {}};
+  numbers.add_row({0.0, 1.5});
+  EXPECT_EQ(numbers.column("x_m"), std::vector<double>{1.5});
+  const Table text = parse_csv("t_s,x_m\n0,1.5\n", "t.csv");
+  for (const auto& ask : std::vector<std::function<void()>>{[&] { numbers.column("y_m"); },
+                                                            [&] { text.numbers("y_m"); }}) {
+    try {
+      ask();
+      ADD_FAILURE() << "no error for a missing column";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("missing column 'y_m'"), std::string::npos) << e.what();
+    } catch (...) {
+      ADD_FAILURE() << "a missing column threw something other than InputError";
+    }
+  }
 }
 
 // ---- Issue 16: the CSV reader accepts what spreadsheets and lab systems write ----

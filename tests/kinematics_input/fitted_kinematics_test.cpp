@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -118,6 +119,31 @@ TEST(FittedKinematics, FittedYamlRoundTrips) {
     EXPECT_EQ(a.flexion.value, b.flexion.value);
     for (const Channel c : kAllChannels) EXPECT_EQ(a[c].d2_dt2, b[c].d2_dt2);
   }
+}
+
+// Issue 16: a misspelt key of a fitted-kinematics file is an error naming it and the closest key.
+TEST(FittedKinematics, MisspeltKeysInAFittedFileAreErrors) {
+  const FittedKinematics fitted =
+      FittedKinematics::from_registration(read_registration(kData + "registration_9.csv"), 120.0);
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / "jointload_kin_misspelt.yaml";
+  FitDescription description;
+  description.source = "registration_9.csv";
+  write_fitted_yaml(path.string(), fitted, description);
+  std::string text = read_text_file(path.string());
+  const auto at = text.find("flexion_range_deg:");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 18, "flexion_rang_deg:");
+  std::ofstream(path) << text;
+  try {
+    FittedKinematics::from_fitted_yaml(path.string());
+    ADD_FAILURE() << "a misspelt key was accepted";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("'flexion_rang_deg': unknown key"), std::string::npos) << message;
+    EXPECT_NE(message.find("'flexion_range_deg'"), std::string::npos) << message;
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(FittedKinematics, FromSubjectAndEditedPolynomials) {

@@ -180,6 +180,20 @@ TEST_F(ForwardCaseFile, BadChoicesAndRangesAreRejected) {
             std::string::npos);
 }
 
+// Issue 16: a misspelt key is an error naming the closest valid key; a key given twice is an error.
+TEST_F(ForwardCaseFile, MisspeltAndDuplicateKeysAreErrors) {
+  const std::string misspelt = error_of(edited("contact: bilateral", "contakt: bilateral"));
+  EXPECT_NE(misspelt.find("'contact'"), std::string::npos) << misspelt;
+  EXPECT_NE(misspelt.find("'contakt'"), std::string::npos) << misspelt;
+  const std::string extra =
+      error_of(edited("  moment_Nm: 0.0\n", "  moment_Nm: 0.0\n  momnet_Nm: 1.0\n"));
+  EXPECT_NE(extra.find("'load.momnet_Nm': unknown key"), std::string::npos) << extra;
+  EXPECT_NE(extra.find("'moment_Nm'"), std::string::npos) << extra;
+  const std::string twice =
+      error_of(edited("  amplitude_N: 20.0\n", "  amplitude_N: 20.0\n  amplitude_N: 40.0\n"));
+  EXPECT_NE(twice.find("amplitude_N"), std::string::npos) << twice;
+}
+
 TEST_F(ForwardCaseFile, MalformedYamlAndMissingFileAreInputErrors) {
   EXPECT_NE(error_of(edited("model:\n", "model: [\n")).find("not valid YAML"), std::string::npos);
   EXPECT_NE(error_of((folder_ / "nope.yaml").string()).find("cannot open"), std::string::npos);

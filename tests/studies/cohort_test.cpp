@@ -76,7 +76,8 @@ TEST_F(CohortFile, ErrorsNameTheFileLineAndField) {
             std::string::npos);
   const std::string missing =
       error_of("name: m\ngroups:\n  a: [a1.yaml, a2.yaml]\n  b:\n    - b1.yaml\n    - nope.yaml\n");
-  EXPECT_NE(missing.find("cohort.yaml:6: 'groups.b': subject file"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("cohort.yaml:6: 'groups.b[1]': subject file"), std::string::npos)
+      << missing;
   EXPECT_NE(missing.find("does not exist"), std::string::npos) << missing;
   EXPECT_NE(error_of("name: m\ngroups: {a: [a1.yaml, a2.yaml], b: [b1.yaml, a1.yaml]}\n")
                 .find("listed twice"),
@@ -96,6 +97,20 @@ TEST_F(CohortFile, ErrorsNameTheFileLineAndField) {
                 .find("does not exist"),
             std::string::npos);
   EXPECT_NE(error_of("name: [m\n").find("not valid YAML"), std::string::npos);
+}
+
+// Issue 16: a misspelt key is an error naming it and the closest valid key, and a key given twice
+// is an error naming both lines.
+TEST_F(CohortFile, UnknownAndDuplicateKeysAreErrors) {
+  const std::string misspelt = error_of(
+      "name: m\nmetrik: quadriceps_bw\ngroups: {a: [a1.yaml, a2.yaml], b: [b1.yaml, "
+      "b2.yaml]}\n");
+  EXPECT_NE(misspelt.find("cohort.yaml:2: 'metrik': unknown key"), std::string::npos) << misspelt;
+  EXPECT_NE(misspelt.find("'metric'"), std::string::npos) << misspelt;
+  const std::string twice =
+      error_of("name: m\nname: n\ngroups: {a: [a1.yaml, a2.yaml], b: [b1.yaml, b2.yaml]}\n");
+  EXPECT_NE(twice.find("'name'"), std::string::npos) << twice;
+  EXPECT_NE(twice.find("dupl"), std::string::npos) << twice;
 }
 
 NumericTable small_loads() {
