@@ -10,6 +10,7 @@
 #include "common/error.hpp"
 #include "common/output.hpp"
 #include "common/table.hpp"
+#include "common/yaml_writer.hpp"
 #include "kinematics_input/fit_report.hpp"
 #include "kinematics_input/surface_fit.hpp"
 
@@ -25,30 +26,27 @@ struct SurfaceArguments {
 };
 
 std::string surface_yaml(const kin::SurfaceFit& fit, const std::string& source) {
-  std::ostringstream out;
-  out << "# jointload fit-surface output: y = sum a_pq x^p z^q, p + q <= degree, input units.\n";
-  out << "format: jointload-surface-1\n";
-  out << "source: \"" << source << "\"\n";
-  out << "degree: " << fit.degree << '\n';
-  out << "terms: [";
-  for (std::size_t t = 0; t < fit.terms.size(); ++t)
-    out << (t ? ", " : "") << "a" << fit.terms[t].p << fit.terms[t].q;
-  out << "]\ncoefficients: [";
-  for (std::size_t t = 0; t < fit.terms.size(); ++t)
-    out << (t ? ", " : "") << format_number(fit.coefficients[t]);
-  out << "]\nstandard_errors: [";
-  for (std::size_t t = 0; t < fit.terms.size(); ++t)
-    out << (t ? ", " : "") << format_number(fit.standard_errors[t]);
-  out << "]\nci95: [";
-  for (std::size_t t = 0; t < fit.terms.size(); ++t)
-    out << (t ? ", " : "") << '[' << format_number(fit.ci95[t][0]) << ", "
-        << format_number(fit.ci95[t][1]) << ']';
-  out << "]\nsigma: " << format_number(fit.sigma) << '\n';
-  out << "r2: " << format_number(fit.r2) << '\n';
-  out << "percent_accuracy: " << format_number(fit.percent_accuracy) << '\n';
-  out << "points: " << fit.points << '\n';
-  out << "dof: " << fit.dof << '\n';
-  return out.str();
+  YamlWriter y;  // common/yaml_writer.hpp: quoted text, shortest exact numbers
+  y.comment("jointload fit-surface output: y = sum a_pq x^p z^q, p + q <= degree, input units.");
+  y.begin_map();
+  y.key("format").value("jointload-surface-1");
+  y.key("source").value(source);
+  y.key("degree").value(fit.degree);
+  y.key("terms").begin_flow_list();
+  for (const auto& term : fit.terms) y.value("a" + std::to_string(term.p) + std::to_string(term.q));
+  y.end_list();
+  y.key("coefficients").values(fit.coefficients);
+  y.key("standard_errors").values(fit.standard_errors);
+  y.key("ci95").begin_flow_list();
+  for (const auto& interval : fit.ci95) y.values({interval[0], interval[1]});
+  y.end_list();
+  y.key("sigma").value(fit.sigma);
+  y.key("r2").value(fit.r2);
+  y.key("percent_accuracy").value(fit.percent_accuracy);
+  y.key("points").value(fit.points);
+  y.key("dof").value(fit.dof);
+  y.end_map();
+  return y.text();
 }
 
 void print_surface_report(const kin::SurfaceFit& fit, const std::string& points) {
@@ -80,6 +78,13 @@ void run_fit_surface(const SurfaceArguments& a) {
   const Table table = read_csv(a.points);
   const kin::SurfaceFit fit = kin::fit_surface(table.numbers("x"), table.numbers("y"),
                                                table.numbers("z"), options, a.points);
+  // No result holds a non-finite number (a degenerate point set gives nan coefficients).
+  for (std::size_t t = 0; t < fit.terms.size(); ++t) {
+    const std::string term = "a" + std::to_string(fit.terms[t].p) + std::to_string(fit.terms[t].q);
+    require_finite(fit.coefficients[t], a.points + ": surface coefficient " + term);
+    require_finite(fit.standard_errors[t], a.points + ": standard error of " + term);
+  }
+  require_finite(fit.sigma, a.points + ": surface sigma");
   if (!a.quiet) print_surface_report(fit, a.points);
   if (!a.output.empty()) {
     const std::string text = surface_yaml(fit, a.points);

@@ -8,7 +8,7 @@
 #include "common/error.hpp"
 #include "common/spelling.hpp"
 #include "common/table.hpp"
-#include "common/yaml_file.hpp"
+#include "common/yaml_reader.hpp"
 #include "kinematics_input/registration_table.hpp"
 
 namespace jointload::kin {
@@ -104,7 +104,7 @@ CoordinateSource parse_entry(const std::string& column, const YAML::Node& node,
 }  // namespace
 
 CoordinateMap parse_coordinate_map(const std::string& yaml_text, const std::string& source) {
-  const YAML::Node root = parse_yaml(yaml_text, source);
+  const YAML::Node root = YamlDocument::parse(yaml_text, source).root().raw();
   if (!root.IsMap())
     throw InputError(location(source) +
                      "expected a map of registration columns, e.g. flexion_deg: {coordinate: "
@@ -117,8 +117,7 @@ CoordinateMap parse_coordinate_map(const std::string& yaml_text, const std::stri
     const long line = line_of(item.first);
     if (std::find(valid.begin(), valid.end(), column) == valid.end())
       throw InputError(location(source, line) + unknown("registration column", column, valid));
-    if (map.columns.count(column))
-      throw InputError(location(source, line, column) + "column given twice");
+    // A column given twice is a duplicate key, refused when the document is parsed.
     map.columns[column] = parse_entry(column, item.second, source);
   }
   return map;

@@ -5,24 +5,10 @@
 
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/yaml_writer.hpp"
 
 namespace jointload::kin {
 namespace {
-
-std::string list(const std::vector<double>& values) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + format_number(values[i]);
-  return out + "]";
-}
-
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (const char ch : text) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out + "\"";
-}
 
 std::string fixed(double value, int decimals) {
   char buffer[64];
@@ -50,64 +36,70 @@ std::string to_string(DegreeRule rule) {
   return "chepls";
 }
 
-void write_fit_fields(std::ostream& out, const PolynomialFit& fit, int indent) {
-  const std::string pad(indent, ' ');
-  out << pad << "degree: " << fit.degree << '\n';
-  out << pad << "coefficients: " << list(fit.coefficients) << '\n';
-  out << pad << "standard_errors: " << list(fit.standard_errors) << '\n';
-  out << pad << "ci95: [";
-  for (std::size_t j = 0; j < fit.ci95.size(); ++j)
-    out << (j ? ", " : "") << '[' << format_number(fit.ci95[j][0]) << ", "
-        << format_number(fit.ci95[j][1]) << ']';
-  out << "]\n";
-  out << pad << "sigma: " << format_number(fit.sigma) << '\n';
-  out << pad << "r2: " << format_number(fit.r2) << '\n';
-  out << pad << "percent_accuracy: " << format_number(fit.percent_accuracy) << '\n';
-  out << pad << "points: " << fit.points << '\n';
-  out << pad << "dof: " << fit.dof << '\n';
-  if (fit.pinned) out << pad << "pinned_at_zero: true\n";
-  if (!fit.target_reached) out << pad << "target_r2_reached: false\n";
+void write_fit_fields(YamlWriter& y, const PolynomialFit& fit) {
+  y.key("degree").value(fit.degree);
+  y.key("coefficients").values(fit.coefficients);
+  y.key("standard_errors").values(fit.standard_errors);
+  y.key("ci95").begin_flow_list();
+  for (const auto& interval : fit.ci95) y.values({interval[0], interval[1]});
+  y.end_list();
+  y.key("sigma").value(fit.sigma);
+  y.key("r2").value(fit.r2);
+  y.key("percent_accuracy").value(fit.percent_accuracy);
+  y.key("points").value(fit.points);
+  y.key("dof").value(fit.dof);
+  if (fit.pinned) y.key("pinned_at_zero").value(true);
+  if (!fit.target_reached) y.key("target_r2_reached").value(false);
 }
 
 std::string fitted_yaml(const FittedKinematics& kinematics, const FitDescription& description) {
   if (kinematics.fits().size() != kChannelCount)
     throw std::logic_error("fitted_yaml needs kinematics fitted from a table");
-  std::ostringstream out;
-  out << "# jointload fit output: polynomial fits of a registration table against flexion angle.\n"
-         "# coefficients: c0 first, abscissa flexion in degrees, value in the column's units.\n";
-  out << "format: jointload-fitted-kinematics-1\n";
-  out << "source: " << quoted(description.source) << '\n';
-  if (!description.subject.empty()) out << "subject: " << quoted(description.subject) << '\n';
+  YamlWriter y;
+  y.comment(
+      "jointload fit output: polynomial fits of a registration table against flexion angle.\n"
+      "coefficients: c0 first, abscissa flexion in degrees, value in the column's units.\n"
+      "temporal: deep_knee_bend is Outten eq. 2.2.1; polynomial is flexion_deg against "
+      "normalised time tau in [0, 1].");
+  y.begin_map();
+  y.key("format").value("jointload-fitted-kinematics-1");
+  y.key("source").value(description.source);
+  if (!description.subject.empty()) y.key("subject").value(description.subject);
   const FitOptions& o = description.options;
-  out << "options: {degree_rule: " << to_string(o.rule);
-  if (o.rule == DegreeRule::Fixed) out << ", degree: " << o.degree;
-  if (o.rule == DegreeRule::TargetR2) out << ", target_r2: " << format_number(o.target_r2);
-  out << ", robust: " << quoted(to_string(o.loss))
-      << ", pin_extension: " << (o.pin_extension ? "true" : "false") << "}\n";
-  out << "abscissa: flexion_deg\n";
-  out << "flexion_range_deg: [" << format_number(kinematics.fitted_min_flexion_deg()) << ", "
-      << format_number(kinematics.fitted_max_flexion_deg()) << "]\n";
-  out << "temporal:\n";
+  y.key("options").begin_flow_map().key("degree_rule").value(to_string(o.rule));
+  if (o.rule == DegreeRule::Fixed) y.key("degree").value(o.degree);
+  if (o.rule == DegreeRule::TargetR2) y.key("target_r2").value(o.target_r2);
+  y.key("robust").value(to_string(o.loss)).key("pin_extension").value(o.pin_extension);
+  y.end_map();
+  y.key("abscissa").value("flexion_deg");
+  y.key("flexion_range_deg")
+      .values({kinematics.fitted_min_flexion_deg(), kinematics.fitted_max_flexion_deg()});
+  y.key("temporal").begin_map();
   if (kinematics.temporal_kind() == TemporalKind::DeepKneeBend) {
-    out << "  kind: deep_knee_bend  # Outten eq. 2.2.1\n";
-    out << "  max_flexion_deg: " << format_number(kinematics.max_flexion_deg()) << '\n';
+    y.key("kind").value("deep_knee_bend");
+    y.key("max_flexion_deg").value(kinematics.max_flexion_deg());
   } else {
-    out << "  kind: polynomial  # flexion_deg against normalised time tau in [0, 1]\n";
-    out << "  abscissa: normalised_time\n";
-    out << "  time_span_s: " << format_number(kinematics.time_span_s()) << '\n';
-    out << "  max_flexion_deg: " << format_number(kinematics.max_flexion_deg()) << '\n';
-    write_fit_fields(out, *kinematics.temporal_fit(), 2);
+    y.key("kind").value("polynomial");
+    y.key("abscissa").value("normalised_time");
+    y.key("time_span_s").value(kinematics.time_span_s());
+    y.key("max_flexion_deg").value(kinematics.max_flexion_deg());
+    write_fit_fields(y, *kinematics.temporal_fit());
   }
-  out << "channels:\n";
+  y.end_map();
+  y.key("channels").begin_map();
   for (const Channel c : kAllChannels) {
-    out << "  " << column_name(c) << ":\n";
-    write_fit_fields(out, kinematics.fits()[index(c)], 4);
+    y.key(column_name(c)).begin_map();
+    write_fit_fields(y, kinematics.fits()[index(c)]);
+    y.end_map();
   }
   for (const auto& [name, fit] : description.extra) {
-    out << "  " << name << ":\n";
-    write_fit_fields(out, fit, 4);
+    y.key(name).begin_map();
+    write_fit_fields(y, fit);
+    y.end_map();
   }
-  return out.str();
+  y.end_map();
+  y.end_map();
+  return y.text();
 }
 
 void write_fitted_yaml(const std::string& path, const FittedKinematics& kinematics,

@@ -22,12 +22,14 @@
 //       points: 9             # points fitted (a pinned extension frame is left out)
 //       dof: 6
 //
-// Numbers are written in the shortest form that reads back to the same double.
+// Written with common/yaml_writer.hpp (yaml-cpp's Emitter): numbers in the shortest form that
+// reads back to the same double, text quoted, so any YAML reader parses it.
 #include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "common/yaml_writer.hpp"
 #include "kinematics_input/fitted_kinematics.hpp"
 #include "kinematics_input/polynomial_fit.hpp"
 
@@ -46,8 +48,8 @@ void write_fitted_yaml(const std::string& path, const FittedKinematics& kinemati
                        const FitDescription& description);
 std::string fitted_yaml(const FittedKinematics& kinematics, const FitDescription& description);
 
-// One fit as YAML mapping lines, indented by `indent` spaces (shared with the surface report).
-void write_fit_fields(std::ostream& out, const PolynomialFit& fit, int indent);
+// One fit's keys (degree, coefficients, standard_errors, ci95, sigma, r2, ...) into the open map.
+void write_fit_fields(YamlWriter& yaml, const PolynomialFit& fit);
 
 // Readable report: one block per channel with degree, sigma, r^2, %R, the CHEPLS degree table and
 // the coefficients with their 95 % intervals.

@@ -8,7 +8,7 @@
 
 #include "common/error.hpp"
 #include "common/table.hpp"
-#include "common/yaml_file.hpp"
+#include "common/yaml_reader.hpp"
 #include "kinematics_input/rigid_fit.hpp"
 
 namespace jointload::kin {
@@ -164,7 +164,7 @@ const char* to_string(AnklePlacement p) {
 }
 
 MocapSubject parse_mocap_subject(const std::string& yaml_text, const std::string& source) {
-  const YAML::Node root = parse_yaml(yaml_text, source);
+  const YAML::Node root = YamlDocument::parse(yaml_text, source).root().raw();
   MapReader in(source, root, "");
   MocapSubject s;
   s.source_file = source;

@@ -12,7 +12,7 @@
 #include "common/error.hpp"
 #include "common/parallel.hpp"
 #include "common/table.hpp"
-#include "common/yaml_file.hpp"
+#include "common/yaml_reader.hpp"
 #include "stats/random_stream.hpp"
 
 namespace jointload::stats {
@@ -152,11 +152,11 @@ double InputDistribution::quantile(double p) const {
 
 std::vector<InputDistribution> parse_input_distributions(const std::string& yaml_text,
                                                          const std::string& source) {
-  return distributions_from_yaml(parse_yaml(yaml_text, source), source);
+  return distributions_from_yaml(YamlDocument::parse(yaml_text, source).root().raw(), source);
 }
 
 std::vector<InputDistribution> read_input_distributions(const std::string& path) {
-  return distributions_from_yaml(load_yaml_file(path), path);
+  return distributions_from_yaml(YamlDocument::load(path).root().raw(), path);
 }
 
 Eigen::MatrixXd sample_inputs(const std::vector<InputDistribution>& inputs, std::size_t samples,

@@ -231,7 +231,7 @@ TEST(CoordinateMap, MapFileErrorsNameTheKeyAndTheClosestValidOne) {
   EXPECT_EQ(map_error("flexion_deg: {coordinate: k, scale: 0}\n"),
             "map.yaml:1: 'flexion_deg.scale': scale 0 loses the data");
   EXPECT_EQ(map_error("flexion_deg: {coordinate: k}\nflexion_deg: {value: 1}\n"),
-            "map.yaml:2: 'flexion_deg': column given twice");
+            "map.yaml:2: 'flexion_deg': duplicate key (first given on line 1)");
   EXPECT_EQ(map_error("- a\n"),
             "map.yaml: expected a map of registration columns, e.g. flexion_deg: {coordinate: "
             "knee_angle_r}");

@@ -95,6 +95,11 @@ TEST(InputDistributions, ErrorsNameFileLineAndKey) {
                      "  - {name: a, units: mm, distribution: uniform, low: 0, high: 1}\n"),
             "in.yaml:3: 'name': 'a' is listed twice");
   EXPECT_EQ(error_of("input:\n  - name: a\n"), "in.yaml:1: 'input': unknown key");
+  // Issue 16: a key given twice in one map is an error (yaml-cpp alone keeps both).
+  EXPECT_NE(error_of("inputs:\n  - name: a\n    units: mm\n    distribution: uniform\n"
+                     "    low: 0\n    low: 1\n    high: 2\n")
+                .find("in.yaml:6"),
+            std::string::npos);
   EXPECT_EQ(error_of("inputs: [\n"), error_of("inputs: [\n"));  // a syntax error, with its line
   EXPECT_NE(error_of("inputs: [\n").find("in.yaml:"), std::string::npos);
 }
