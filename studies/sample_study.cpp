@@ -28,8 +28,14 @@ SampleStudy run_sample_study(const std::string& subject_yaml, int frames,
 
 void write_sample_outputs(const SampleStudy& study, const fs::path& destination,
                           const SampleOutputOptions& options) {
-  const NumericTable loads = study.run.result.table();
   OutputFolder out(destination);
+  write_sample_outputs(study, out, options);
+  out.commit();
+}
+
+void write_sample_outputs(const SampleStudy& study, OutputFolder& out,
+                          const SampleOutputOptions& options) {
+  const NumericTable loads = study.run.result.table();
   const std::vector<std::string> inputs = report::subject_input_files(study.subject);
   for (const std::string& file : inputs) out.protect_input(file);
   const fs::path& folder = out.staging();
@@ -46,6 +52,7 @@ void write_sample_outputs(const SampleStudy& study, const fs::path& destination,
     run_report.add_note("Provenance: " + study.subject.provenance);
   report::add_inverse_key_numbers(run_report, loads, options.thesis_reference);
   for (const std::string& w : study.run.result.warnings) run_report.add_note("Warning: " + w);
+  for (const std::string& w : options.warnings) run_report.add_note("Warning: " + w);
   report::write_inverse_outputs(study.run, study.subject, folder);
   if (options.plots)
     for (const plot::WrittenFigure& f :
@@ -59,7 +66,6 @@ void write_sample_outputs(const SampleStudy& study, const fs::path& destination,
       "Signs: lowerlimb/conventions.hpp section 4 (the thesis's figure captions). Time t runs over "
       "the deep knee bend from 0 to 1 (Outten eq. 2.2.1).");
   run_report.write(folder);
-  out.commit();
 }
 
 }  // namespace jointload::studies
