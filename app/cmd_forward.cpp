@@ -101,9 +101,12 @@ void run(const ForwardOptions& o) {
                     << format_number(e.summary.min_flexion_deg) << " deg\n";
         });
     require_finite(sweep.table, "sweep", {"turning_time_s"});  // NaN: stopped otherwise
+    const std::vector<std::string> warnings = report::sweep_warnings(sweep);
+    report::handle_warnings(warnings, o.strict, false, std::cerr);
     report::write_sweep_csv((out / "sweep.csv").string(), sweep);
     report::RunReport run_report("jointload forward --sweep: the report's 30 pulse responses");
     run_report.add_input(c.source, "base case");
+    for (const std::string& w : warnings) run_report.add_note("Warning: " + w);
     run_report.add_output(out / "sweep.csv", "one row per pulse shape, amplitude and duration");
     run_report.write(out);
     folder.commit();
@@ -175,8 +178,10 @@ void setup(CLI::App& command) {
       ->check(CLI::NonNegativeNumber);
   command.add_flag("-q,--quiet", options->quiet,
                    "print nothing but warnings and errors (no sweep progress lines)");
-  command.add_flag("--strict", options->strict,
-                   "make warnings errors: energy drift above 1 % of the external work");
+  command.add_flag(
+      "--strict", options->strict,
+      "make warnings errors: energy drift above 1 % of the external work (with --sweep: "
+      "of any pulse)");
   command.callback([options] { run(*options); });
 }
 

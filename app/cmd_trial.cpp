@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -42,7 +43,7 @@ void stances(YAML::Emitter& out, const kin::GroundReactionSeries& s, int vertica
 }
 
 void run_trial(const TrialArguments& a) {
-  if (!(a.threshold_N >= 0.0))
+  if (!(a.threshold_N >= 0.0) || !std::isfinite(a.threshold_N))
     throw InputError(location("", 0, "--threshold") + "must be a force >= 0 N");
   std::string format = "trc";
   kin::MotionCaptureTrial t;

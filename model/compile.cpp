@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "common/error.hpp"
+#include "common/output.hpp"
 #include "common/table.hpp"
 #include "model/builtin_elements.hpp"
 #include "model/ligament_set.hpp"
@@ -416,6 +417,10 @@ void read_bodies(const YamlNode& root, Builder& b) {
       }
     }
     const Eigen::Matrix3d inertia = read_inertia(body.child("inertia_kg_m2"), mass, b);
+    // A parameter like mass_kg: 1e308 overflows the inertia computed from it (found by fuzzing).
+    if (!inertia.allFinite())
+      body.child("inertia_kg_m2")
+          .fail("is not finite (from mass_kg = " + format_number(mass) + ")");
     if (b.kane().body_count() >= kane::kMaxBodies)
       body.fail("at most " + std::to_string(kane::kMaxBodies) + " bodies are supported");
     const kane::BodyId id = b.kane().add_body(name, mass, inertia);

@@ -93,6 +93,21 @@ std::vector<std::string> forward_warnings(const lowerlimb::ForwardRun& run,
           " %): the time step is too coarse for this case or its parameters are implausible"};
 }
 
+std::vector<std::string> sweep_warnings(const lowerlimb::ForwardSweep& sweep,
+                                        const PlausibilityLimits& limits) {
+  std::size_t above = 0;
+  double worst = 0.0;
+  for (const lowerlimb::SweepEntry& e : sweep.entries)
+    if (e.summary.max_drift_pct > limits.max_energy_drift_pct) {
+      ++above;
+      worst = std::max(worst, e.summary.max_drift_pct);
+    }
+  if (above == 0) return {};
+  return {std::to_string(above) + " of " + std::to_string(sweep.entries.size()) +
+          " pulses drift more than " + format_number(limits.max_energy_drift_pct) +
+          " % of the external work (worst " + format_number(worst) + " %)"};
+}
+
 void handle_warnings(const std::vector<std::string>& warnings, bool strict, bool quiet,
                      std::ostream& err) {
   if (warnings.empty()) return;

@@ -41,6 +41,10 @@ std::vector<std::string> fitted_range_warnings(const NumericTable& loads, double
 std::vector<std::string> forward_warnings(const lowerlimb::ForwardRun& run,
                                           const PlausibilityLimits& limits = {});
 
+// The sweep's pulses whose energy drift is above the limit, in one line.
+std::vector<std::string> sweep_warnings(const lowerlimb::ForwardSweep& sweep,
+                                        const PlausibilityLimits& limits = {});
+
 // strict: throws NumericalError with the first warning (and how many more there were). Otherwise
 // prints each as "jointload: warning: ..." on `err` unless quiet.
 void handle_warnings(const std::vector<std::string>& warnings, bool strict, bool quiet,

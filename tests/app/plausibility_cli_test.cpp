@@ -57,6 +57,15 @@ TEST_F(PlausibilityCli, AnOverflowingLoadIsAnErrorNamingFrameAndQuantity) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// Found by fuzz_parameters: a mass that overflows the inertia computed from it was a raw
+// std::invalid_argument from the engine; now an error at the model's node.
+TEST_F(PlausibilityCli, AnOverflowingInertiaIsAnInputErrorAtTheModelNode) {
+  const fs::path parameters = write("heavy_thigh.yaml", "thigh: {mass_kg: 1e308}\n");
+  expect_one_line_error("inverse -q --frames 11 --parameters " + parameters.string() + " -o " +
+                            (dir_ / "out").string(),
+                        "'bodies.femur.inertia_kg_m2': is not finite");
+}
+
 TEST_F(PlausibilityCli, AbsurdForwardOptionsAreErrors) {
   const fs::path out = dir_ / "out";
   expect_one_line_error("forward -q --dt inf -o " + out.string(), "--dt");
@@ -106,7 +115,7 @@ TEST_F(PlausibilityCli, EnergyDriftWarnsAndStrictRefuses) {
   const CommandResult r = run("forward -q " + light.string() + " -o " + (dir_ / "out").string());
   const CommandResult plain = run("forward -q -o " + (dir_ / "plain").string());
   ASSERT_EQ(plain.status, 0) << plain.err;
-  EXPECT_EQ(plain.err, "");  // the bundled case drifts far less than 1 %
+  EXPECT_EQ(plain.err, "");         // the bundled case drifts far less than 1 %
   ASSERT_EQ(r.status, 0) << r.err;  // a 1 mg tibia: about 40 % drift at the report's step
   ASSERT_EQ(lines_with(r.err, "energy drift"), 1) << r.err;
   expect_one_line_error("forward -q --strict " + light.string() + " -o " + (dir_ / "s").string(),
