@@ -90,9 +90,12 @@ class MapReader {
   void finish() const {
     for (const auto& kv : node_) {
       const std::string key = kv.first.as<std::string>();
-      if (!read_.count(key))
-        fail(field(key), kv.first,
-             "unknown key (misspelt? see kinematics_input/mocap_subject.hpp)");
+      if (read_.count(key)) continue;
+      const std::string near =
+          closest_word(key, std::vector<std::string>(read_.begin(), read_.end()));
+      fail(field(key), kv.first,
+           near.empty() ? "unknown key (see kinematics_input/mocap_subject.hpp)"
+                        : "unknown key (did you mean '" + near + "'?)");
     }
   }
   const std::string& source() const { return source_; }

@@ -90,6 +90,7 @@ TEST(MocapSubject, ErrorsNameFileLineAndKey) {
   EXPECT_NE(m.find("s.yaml:3"), std::string::npos) << m;
   EXPECT_NE(m.find("mas_kg"), std::string::npos) << m;
   EXPECT_NE(m.find("unknown key"), std::string::npos) << m;
+  EXPECT_NE(m.find("did you mean 'mass_kg'?"), std::string::npos) << m;  // issue 16
 
   m = error_of(with("mass_kg: 70", "mass_kg: 70\nmass_kg: 71"));  // issue 16: a key twice
   EXPECT_NE(m.find("mass_kg"), std::string::npos) << m;
