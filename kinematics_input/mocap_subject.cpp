@@ -92,7 +92,7 @@ class MapReader {
       const std::string key = kv.first.as<std::string>();
       if (read_.count(key)) continue;
       const std::string near =
-          closest_word(key, std::vector<std::string>(read_.begin(), read_.end()));
+          closest_name(key, std::vector<std::string>(read_.begin(), read_.end()));
       fail(field(key), kv.first,
            near.empty() ? "unknown key (see kinematics_input/mocap_subject.hpp)"
                         : "unknown key (did you mean '" + near + "'?)");
