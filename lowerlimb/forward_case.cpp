@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "common/error.hpp"
 #include "common/output.hpp"
@@ -112,6 +113,19 @@ ForwardCase read_forward_case(const std::string& path) {
   const YAML::Node ligaments = in.map(model, "ligaments", "model.ligaments");
   if (ligaments.size() != kLigamentCount)
     in.fail(ligaments, "model.ligaments", "expected exactly the four springs MC, LC, AC, PC");
+  // Optional: the cruciates' stiffness from Table 8 by one of the two labellings (see
+  // CruciateStiffness); the AC and PC entries then carry no stiffness of their own.
+  std::optional<CruciateStiffness> cruciates;
+  if (model["cruciate_stiffness"]) {
+    const std::string by = in.text(model, "cruciate_stiffness", "model.cruciate_stiffness");
+    if (by == "table10_labels")
+      cruciates = CruciateStiffness::Table10Labels;
+    else if (by == "listing_labels")
+      cruciates = CruciateStiffness::ListingLabels;
+    else
+      in.fail(model["cruciate_stiffness"], "model.cruciate_stiffness",
+              "expected table10_labels or listing_labels, got '" + by + "'");
+  }
   for (int j = 0; j < kLigamentCount; ++j) {
     const std::string name = kLigamentNames[j];
     const std::string field = "model.ligaments." + name;
@@ -119,6 +133,14 @@ ForwardCase read_forward_case(const std::string& path) {
     LigamentSpring& s = out.model.ligaments[j];
     s.tibia_insertion = in.point(spring, "tibia", field + ".tibia");
     s.femur_origin = in.point(spring, "femur", field + ".femur");
+    const bool cruciate = j == kAC || j == kPC;
+    if (cruciate && cruciates) {
+      if (spring["stiffness_N_per_m2"])
+        in.fail(spring["stiffness_N_per_m2"], field + ".stiffness_N_per_m2",
+                "given twice: model.cruciate_stiffness already sets it (remove one)");
+      s.stiffness_N_per_m2 = cruciate_stiffness(*cruciates, static_cast<Ligament>(j));
+      continue;
+    }
     s.stiffness_N_per_m2 = in.number(spring, "stiffness_N_per_m2", field + ".stiffness_N_per_m2");
     if (!(s.stiffness_N_per_m2 >= 0.0))
       in.fail(spring["stiffness_N_per_m2"], field + ".stiffness_N_per_m2", "must be >= 0");

@@ -1,11 +1,22 @@
 #include "lowerlimb/forward_knee_model.hpp"
 
+#include <limits>
+
 namespace jointload::lowerlimb {
 
 double Polynomial::curvature(double x) const {
   double y = 0.0;
   for (int i = degree; i >= 2; --i) y = y * x + i * (i - 1) * c[i];
   return y;
+}
+
+double cruciate_stiffness(CruciateStiffness assignment, Ligament ligament) {
+  constexpr double table8_ac = 30.0 * kNewtonPerMm2, table8_pc = 35.0 * kNewtonPerMm2;
+  const bool by_table10 = assignment == CruciateStiffness::Table10Labels;
+  // Table 10 prints our AC's attachments under "PC": by its labels our AC gets Table 8's PC value.
+  if (ligament == kAC) return by_table10 ? table8_pc : table8_ac;
+  if (ligament == kPC) return by_table10 ? table8_ac : table8_pc;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 double KneePose::flexion_deg() const { return (alpha - M_PI) * 180.0 / M_PI; }

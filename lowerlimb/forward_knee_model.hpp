@@ -24,11 +24,17 @@
 //  - Ligament labels. Table 10 calls the (-0.005, 0.213)/(-0.023, 0.019) spring AC and the
 //    (0.025, 0.208)/(-0.032, 0.024) spring PC; JNTMDL's output columns swap the two names. The
 //    report's text (p. 109: when the pulse extends the knee, LC, MC and AC lengthen and PC
-//    shortens) decides: running the model, the (0.025, 0.208) spring lengthens and the
-//    (-0.005, 0.213) spring shortens as the knee extends, so the LISTING's labels are right:
-//    AC = tibia (0.025, 0.208), femur (-0.032, 0.024), k = 30 N/mm^2; PC = tibia (-0.005, 0.213),
-//    femur (-0.023, 0.019), k = 35 N/mm^2 (stiffness follows the label, Table 8). The test
-//    ForwardKneeBehaviour.LigamentLengtheningSettlesTheLabels checks it.
+//    shortens) decides the NAMES: running the model, the (0.025, 0.208) spring lengthens and the
+//    (-0.005, 0.213) spring shortens as the knee extends, so the listing's labels are the
+//    anatomical ones: AC = tibia (0.025, 0.208), femur (-0.032, 0.024); PC = tibia
+//    (-0.005, 0.213), femur (-0.023, 0.019)
+//    (ForwardKneeBehaviour.LigamentLengtheningSettlesTheLabels).
+//  - Cruciate STIFFNESS (Table 8: AC 30, PC 35 N/mm^2) is another matter: the report's legible
+//    turning times (Figs 49, 50, 52) are reproduced within 1 % only when Table 8's stiffness goes
+//    by Table 10's labels, i.e. the lengthening spring (our AC) has 35 and the shortening one (our
+//    PC) 30 (CruciateStiffness::Table10Labels, the default; ForwardSweepAgainstTheReport checks
+//    it). By the listing's labels (AC 30, PC 35; ListingLabels, the earlier default) the turning
+//    times come out 1-12 % late.
 //  - Tibia: mass 3.1479 kg, Iz 4.93719e-2 kg m^2 about its centre of mass; no gravity.
 #include <Eigen/Dense>
 
@@ -62,6 +68,15 @@ struct Polynomial {
 enum Ligament { kMC = 0, kLC = 1, kAC = 2, kPC = 3 };
 inline constexpr int kLigamentCount = 4;
 inline constexpr std::array<const char*, kLigamentCount> kLigamentNames = {"MC", "LC", "AC", "PC"};
+
+// Which labelling carries Table 8's cruciate stiffness onto the two cruciate springs (above).
+enum class CruciateStiffness {
+  Table10Labels,  // AC (lengthening, tibia (0.025, 0.208)) 35 N/mm^2, PC 30 (reproduces the report)
+  ListingLabels,  // AC 30, PC 35 (stiffness follows JNTMDL's labels)
+};
+inline constexpr double kNewtonPerMm2 = 1e6;  // 1 N/mm^2 in N/m^2
+// Stiffness of the AC or PC spring (N/m^2) under an assignment; other springs: NaN.
+double cruciate_stiffness(CruciateStiffness assignment, Ligament ligament);
 
 struct LigamentSpring {
   Eigen::Vector2d tibia_insertion = Eigen::Vector2d::Zero();  // (x', y'), m

@@ -10,13 +10,19 @@ model:
   tibia_mass_kg: 3.1479
   tibia_inertia_kgm2: 4.93719e-2      # about the centre of mass
   # Tension-only springs |F| = k (L - l)^2, l = length at t = 0 (Table 8 stiffness, 1 N/mm^2 =
-  # 1e6 N/m^2). Attachments: Table 10 pairs; the AC/PC labels follow JNTMDL's output columns,
-  # which running the model confirms (AC lengthens and PC shortens as the knee extends).
+  # 1e6 N/m^2). Attachments: Table 10 pairs; the AC/PC NAMES follow JNTMDL's output columns, which
+  # running the model confirms (AC lengthens and PC shortens as the knee extends).
+  # Cruciate stiffness: table10_labels gives Table 8's values by Table 10's labels, i.e. the
+  # lengthening spring (AC here, tibia (0.025, 0.208)) 35 N/mm^2 and the shortening one (PC) 30;
+  # it reproduces the report's legible turning times within 1 % (Figs 49, 50, 52).
+  # listing_labels: AC 30, PC 35 (the earlier default; turning times 1-12 % late). Omit the key
+  # to give AC and PC their own stiffness_N_per_m2 like MC and LC.
+  cruciate_stiffness: table10_labels
   ligaments:
     MC: {tibia: [0.008, 0.163], femur: [-0.023, 0.014], stiffness_N_per_m2: 15.0e6}
     LC: {tibia: [0.025, 0.178], femur: [-0.025, 0.019], stiffness_N_per_m2: 15.0e6}
-    AC: {tibia: [0.025, 0.208], femur: [-0.032, 0.024], stiffness_N_per_m2: 30.0e6}
-    PC: {tibia: [-0.005, 0.213], femur: [-0.023, 0.019], stiffness_N_per_m2: 35.0e6}
+    AC: {tibia: [0.025, 0.208], femur: [-0.032, 0.024]}
+    PC: {tibia: [-0.005, 0.213], femur: [-0.023, 0.019]}
 initial_contact:
   femur_x_m: -0.042                   # xc
   tibia_x_m: 0.025                    # x'c

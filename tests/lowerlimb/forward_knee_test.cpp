@@ -143,9 +143,12 @@ TEST_F(ForwardCaseFile, BundledCaseHoldsTheReportsData) {
   EXPECT_DOUBLE_EQ(c.model.tibia_mass_kg, 3.1479);
   EXPECT_DOUBLE_EQ(c.model.tibia_inertia_kgm2, 4.93719e-2);
   EXPECT_EQ(c.model.femur_profile.degree, 4);
-  EXPECT_DOUBLE_EQ(c.model.ligaments[kAC].stiffness_N_per_m2, 30e6);
-  EXPECT_DOUBLE_EQ(c.model.ligaments[kPC].stiffness_N_per_m2, 35e6);
+  // Table 8's stiffness by Table 10's labels: the lengthening spring (tibia (0.025, 0.208), the
+  // listing's and anatomical AC, Table 10's "PC") has PC's 35 N/mm^2.
+  EXPECT_DOUBLE_EQ(c.model.ligaments[kAC].stiffness_N_per_m2, 35e6);
+  EXPECT_DOUBLE_EQ(c.model.ligaments[kPC].stiffness_N_per_m2, 30e6);
   EXPECT_DOUBLE_EQ(c.model.ligaments[kAC].tibia_insertion.x(), 0.025);  // the listing's AC
+  EXPECT_DOUBLE_EQ(c.model.ligaments[kPC].tibia_insertion.x(), -0.005);
   EXPECT_DOUBLE_EQ(c.dt_s, 1e-4);
   EXPECT_EQ(c.stop_rule, StopRule::TurningPoint);
   EXPECT_FALSE(c.unilateral_contact);
@@ -178,6 +181,23 @@ TEST_F(ForwardCaseFile, BadChoicesAndRangesAreRejected) {
             std::string::npos);
   EXPECT_NE(error_of(edited("tibia: [0.008, 0.163]", "tibia: [0.008]")).find("ligaments.MC.tibia"),
             std::string::npos);
+}
+
+TEST_F(ForwardCaseFile, CruciateStiffnessAssignmentIsAnOption) {
+  const ForwardCase listing = read_forward_case(
+      edited("cruciate_stiffness: table10_labels", "cruciate_stiffness: listing_labels"));
+  EXPECT_DOUBLE_EQ(listing.model.ligaments[kAC].stiffness_N_per_m2, 30e6);
+  EXPECT_DOUBLE_EQ(listing.model.ligaments[kPC].stiffness_N_per_m2, 35e6);
+  EXPECT_DOUBLE_EQ(listing.model.ligaments[kMC].stiffness_N_per_m2, 15e6);
+  EXPECT_NE(error_of(edited("cruciate_stiffness: table10_labels", "cruciate_stiffness: anatomy"))
+                .find("'model.cruciate_stiffness'"),
+            std::string::npos);
+  // Without the key every spring carries its own stiffness; with it, the cruciates may not.
+  const std::string own = edited("  cruciate_stiffness: table10_labels\n", "");
+  EXPECT_NE(error_of(own).find("'model.ligaments.AC.stiffness_N_per_m2'"), std::string::npos);
+  const std::string twice =
+      edited("femur: [-0.032, 0.024]}", "femur: [-0.032, 0.024], stiffness_N_per_m2: 1.0e6}");
+  EXPECT_NE(error_of(twice).find("given twice"), std::string::npos) << error_of(twice);
 }
 
 TEST_F(ForwardCaseFile, MalformedYamlAndMissingFileAreInputErrors) {

@@ -74,7 +74,7 @@ TEST(ForwardRun, InternalEnergyEqualsExternalWorkAtEveryStep) {
       if (row[external] <= 0.0) continue;
       worst = std::max(worst, std::abs(row[internal] - row[external]) / row[external]);
     }
-    EXPECT_LT(worst, 0.005) << pulse_shape_name(shape);
+    EXPECT_LT(worst, 1e-4) << pulse_shape_name(shape);  // under 0.01 %
     EXPECT_NEAR(run.summary.max_drift_pct, 100.0 * worst, 1e-12);
     EXPECT_GT(run.table.rows.back()[external], 0.5);  // a real amount of work was done
   }
@@ -239,16 +239,73 @@ TEST(ForwardSolver, NonConvergenceStopsWithTimeAndStateAndNoUnconvergedRow) {
   EXPECT_EQ(static_cast<int>(run.table.rows.size()), run.summary.steps + 1);
 }
 
+// The report's legible turning times of the decaying-sine pulses (Figs 49, 50, 52): 0.10 s
+// pulses of 60/100/180 N and 0.15 s pulses of 60/140/180 N.
+struct PublishedTurn {
+  double duration_s, amplitude_N, turning_time_s;
+};
+constexpr std::array<PublishedTurn, 6> kPublishedTurns = {{{0.10, 60.0, 0.433},
+                                                           {0.10, 100.0, 0.361},
+                                                           {0.10, 180.0, 0.278},
+                                                           {0.15, 60.0, 0.379},
+                                                           {0.15, 140.0, 0.271},
+                                                           {0.15, 180.0, 0.240}}};
+
+// Largest relative miss of the six (and each one's message on failure).
+double worst_turning_miss(CruciateStiffness assignment) {
+  double worst = 0.0;
+  for (const PublishedTurn& p : kPublishedTurns) {
+    ForwardCase c = with_pulse(PulseShape::DecayingSine, p.amplitude_N, p.duration_s);
+    c.model.ligaments[kAC].stiffness_N_per_m2 = cruciate_stiffness(assignment, kAC);
+    c.model.ligaments[kPC].stiffness_N_per_m2 = cruciate_stiffness(assignment, kPC);
+    const ForwardRun run = run_forward(c);
+    EXPECT_EQ(run.summary.stop, ForwardStop::TurningPoint) << run.message;
+    worst = std::max(worst, std::abs(run.summary.turning_time_s / p.turning_time_s - 1.0));
+  }
+  return worst;
+}
+
+TEST(ForwardSweepAgainstTheReport, SineTurningTimesWithinTwoPercent) {
+  // The default (Table 8's stiffness by Table 10's labels) reproduces all six within 2 % (about
+  // 0.9 % at worst); the listing's labelling misses the 60 N / 0.10 s one by 11 %.
+  EXPECT_LT(worst_turning_miss(CruciateStiffness::Table10Labels), 0.02);
+  EXPECT_GT(worst_turning_miss(CruciateStiffness::ListingLabels), 0.10);
+}
+
+TEST(ForwardSweepAgainstTheReport, DefaultCaseUsesTheReproducingAssignment) {
+  const ForwardCase c = bundled();
+  for (Ligament j : {kAC, kPC})
+    EXPECT_EQ(c.model.ligaments[j].stiffness_N_per_m2,
+              cruciate_stiffness(CruciateStiffness::Table10Labels, j));
+}
+
 TEST(ForwardStopRules, HyperextensionLimitReproducesTheReportsEndTimes) {
   // Fig. 52(a), rectangular pulses of 0.15 s: the motion ends at 0.144, 0.121 and 0.106 s for
   // 100, 140 and 180 N (the report let the knee hyperextend up to 6 deg, p. 118).
   const std::array<std::pair<double, double>, 3> published = {
       {{100.0, 0.144}, {140.0, 0.121}, {180.0, 0.106}}};
-  for (const auto& [amplitude, end] : published) {
-    const ForwardRun run = run_forward(with_pulse(PulseShape::Rectangular, amplitude, 0.15));
-    EXPECT_EQ(run.summary.stop, ForwardStop::Hyperextension);
-    EXPECT_NEAR(run.summary.end_time_s, end, 0.0015) << amplitude;
-  }
+  // Exact to the printed digits: the time the flexion crosses -6 deg (linear between the last two
+  // steps) rounds to the published value, under either cruciate stiffness assignment (they do
+  // not discriminate, digest).
+  for (CruciateStiffness assignment :
+       {CruciateStiffness::Table10Labels, CruciateStiffness::ListingLabels})
+    for (const auto& [amplitude, end] : published) {
+      ForwardCase c = with_pulse(PulseShape::Rectangular, amplitude, 0.15);
+      for (Ligament j : {kAC, kPC})
+        c.model.ligaments[j].stiffness_N_per_m2 = cruciate_stiffness(assignment, j);
+      const ForwardRun run = run_forward(c);
+      ASSERT_EQ(run.summary.stop, ForwardStop::Hyperextension);
+      const auto& rows = run.table.rows;
+      ASSERT_GE(rows.size(), 2u);
+      const auto& before = rows[rows.size() - 2];
+      const auto& last = rows.back();
+      ASSERT_GE(before[1], -6.0);
+      ASSERT_LT(last[1], -6.0);
+      const double crossing =
+          before[0] + (before[1] + 6.0) / (before[1] - last[1]) * (last[0] - before[0]);
+      EXPECT_NEAR(crossing, end, 0.0005) << amplitude;
+      EXPECT_EQ(std::round(crossing * 1000.0) / 1000.0, end) << amplitude;
+    }
 }
 
 TEST(ForwardStopRules, EndTimeAndHyperextensionLimit) {
