@@ -97,7 +97,7 @@ jointload_library(kane USES common EXTERNAL Eigen3::Eigen)
 jointload_library(forces USES common numerics EXTERNAL Eigen3::Eigen Ceres::ceres fcl)
 jointload_library(kinematics_input USES common numerics EXTERNAL Ceres::ceres yaml-cpp)
 jointload_library(model USES common kane forces numerics)
-jointload_library(lowerlimb USES common kane model kinematics_input numerics EXTERNAL Boost::boost)
+jointload_library(lowerlimb USES common kane forces model kinematics_input numerics EXTERNAL Boost::boost)
 jointload_library(report USES common plot stats model kinematics_input lowerlimb
                   EXTERNAL PkgConfig::NETTLE)
 jointload_library(studies USES common stats plot report model kinematics_input lowerlimb)

@@ -172,8 +172,43 @@ ForwardCase read_forward_case(const std::string& path) {
     out.unilateral_contact = false;
   else if (contact == "unilateral")
     out.unilateral_contact = true;
+  else if (contact == "separating")
+    out.unilateral_contact = out.separation = true;
   else
-    in.fail(root["contact"], "contact", "expected bilateral or unilateral, got '" + contact + "'");
+    in.fail(root["contact"], "contact",
+            "expected bilateral, unilateral or separating, got '" + contact + "'");
+  if (const YAML::Node impact = root["impact"]) {  // optional; read whatever the contact mode
+    if (!impact.IsMap()) in.fail(impact, "impact", "expected a mapping");
+    ImpactModel& law = out.impact;
+    if (impact["law"]) {
+      const std::string name = in.text(impact, "law", "impact.law");
+      if (name == "restitution")
+        law.law = ImpactLaw::Restitution;
+      else if (name == "hunt_crossley")
+        law.law = ImpactLaw::HuntCrossley;
+      else
+        in.fail(impact["law"], "impact.law",
+                "expected restitution or hunt_crossley, got '" + name + "'");
+    }
+    if (impact["restitution"]) {
+      law.restitution = in.number(impact, "restitution", "impact.restitution");
+      if (!(law.restitution >= 0.0 && law.restitution <= 1.0))
+        in.fail(impact["restitution"], "impact.restitution", "must be in [0, 1]");
+    }
+    if (impact["hunt_crossley_alpha_s_per_m"]) {
+      law.hunt_crossley_alpha_s_per_m =
+          in.number(impact, "hunt_crossley_alpha_s_per_m", "impact.hunt_crossley_alpha_s_per_m");
+      if (!(law.hunt_crossley_alpha_s_per_m >= 0.0))
+        in.fail(impact["hunt_crossley_alpha_s_per_m"], "impact.hunt_crossley_alpha_s_per_m",
+                "must be >= 0");
+    }
+    if (impact["capture_speed_m_per_s"]) {
+      law.capture_speed_m_per_s =
+          in.number(impact, "capture_speed_m_per_s", "impact.capture_speed_m_per_s");
+      if (!(law.capture_speed_m_per_s > 0.0))
+        in.fail(impact["capture_speed_m_per_s"], "impact.capture_speed_m_per_s", "must be > 0");
+    }
+  }
 
   const YAML::Node solver = in.map(root, "solver", "solver");
   out.dt_s = in.number(solver, "dt_s", "solver.dt_s");
@@ -226,6 +261,12 @@ void validate(const ForwardCase& c) {
   if (c.newton.max_iterations < 1) bad("solver.max_iterations", "must be >= 1");
   if (!(c.model.tibia_mass_kg > 0.0)) bad("model.tibia_mass_kg", "must be > 0");
   if (!(c.model.tibia_inertia_kgm2 > 0.0)) bad("model.tibia_inertia_kgm2", "must be > 0");
+  if (c.separation && !c.unilateral_contact) bad("contact", "separation needs unilateral contact");
+  if (!(c.impact.restitution >= 0.0 && c.impact.restitution <= 1.0))
+    bad("impact.restitution", "must be in [0, 1]");
+  if (!(c.impact.hunt_crossley_alpha_s_per_m >= 0.0))
+    bad("impact.hunt_crossley_alpha_s_per_m", "must be >= 0");
+  if (!(c.impact.capture_speed_m_per_s > 0.0)) bad("impact.capture_speed_m_per_s", "must be > 0");
 }
 
 std::string default_forward_case_path() {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "lowerlimb/forward_impact.hpp"
 #include "lowerlimb/forward_knee_model.hpp"
 #include "lowerlimb/forward_pulse.hpp"
 #include "numerics/newmark.hpp"
@@ -27,7 +28,11 @@ struct ForwardCase {
   double initial_xc_m = -0.042;
   double initial_xpc_m = 0.025;
   LoadPulse pulse;
-  bool unilateral_contact = false;  // stop when the contact would have to pull (N < 0)
+  bool unilateral_contact = false;  // the contact cannot pull (N < 0): stop, or separate
+  // With unilateral_contact (YAML `contact: separating`): instead of stopping, the tibia flies
+  // free when the contact would pull and re-contacts by `impact` (forward_impact.hpp).
+  bool separation = false;
+  ImpactModel impact;
   double dt_s = 1e-4;
   numerics::NewmarkOptions newton;
   StopRule stop_rule = StopRule::TurningPoint;

@@ -8,6 +8,10 @@
 //   3: x0 + (T rho'_C)_x - xc          (compatibility, rho'_C = (x'c, f2(x'c)))
 //   4: y0 + (T rho'_C)_y - f1(xc)
 //   5: sin a (1 + P Q) - cos a (P - Q) (colinear normals)
+// Separated (free flight, unilateral contact with separation, lowerlimb/forward_run.hpp): N = 0
+// and lambda[2] is the gap g >= 0 along the femur's outward normal m between the closest points
+// instead: rows 3-4 become r0 + T rho'_C - (xc, f1(xc)) - g m = 0 and row 5 is unchanged, so
+// (xc, x'c) stay the points with colinear normals (the contact-to-be) and g their distance.
 // JNTMDL iterates 22 unknowns (adding insertion coordinates, normals, surface heights and
 // slopes as auxiliary variables); eliminating them gives exactly this 6 x 6 system.
 #include <Eigen/Dense>
@@ -24,6 +28,7 @@ struct KneeContactSystem {
 
   const ForwardKneeModel* model = nullptr;
   const LoadPulse* pulse = nullptr;
+  bool separated = false;  // lambda[2]: contact force N (false) or gap g (true)
 
   template <class T>
   void residual(const Eigen::Matrix<T, 3, 1>& q, const Eigen::Matrix<T, 3, 1>& /*qd*/,
@@ -37,7 +42,8 @@ struct KneeContactSystem {
     const T& alpha = q[2];
     const T& xc = lambda[0];
     const T& xpc = lambda[1];
-    const T& normal = lambda[2];
+    const T normal = separated ? T(0.0) : lambda[2];
+    const T gap = separated ? lambda[2] : T(0.0);
     const T c = cos(alpha), s = sin(alpha);
 
     const T f1 = model->femur_profile.value(xc);
@@ -67,8 +73,8 @@ struct KneeContactSystem {
     r[1] = model->tibia_mass_kg * qdd[1] - applied.y() - contact_y - sum_fy;
     r[2] = model->tibia_inertia_kgm2 * qdd[2] - pulse->moment(t) -
            (arm_cx * contact_y - arm_cy * contact_x) - sum_moment;
-    r[3] = x0 + arm_cx - xc;
-    r[4] = y0 + arm_cy - f1;
+    r[3] = x0 + arm_cx - xc + gap * p * inv_norm;
+    r[4] = y0 + arm_cy - f1 - gap * inv_norm;
     r[5] = s * (T(1.0) + p * qs) - c * (p - qs);
   }
 

@@ -67,6 +67,153 @@ std::string describe_state(const State& state) {
          " N";
 }
 
+constexpr int kMaxEventsWithoutProgress = 8;
+constexpr double kMinEventStep = 1e-3;  // shortest event substep, in steps
+
+// Root of lambda[2] (N in contact, the gap in flight) over the step length: from `from`
+// (lambda[2] >= 0) the full step h ends at `end` with lambda[2] < 0. Illinois false position on
+// the step length; on return `end` is the state at the crossing, on the admissible side
+// (lambda[2] >= 0, at most a rounding-level tolerance from 0). False only on a solver failure.
+bool locate_zero_crossing(const KneeContactSystem& system, const numerics::NewmarkOptions& newton,
+                          const State& from, double h, State& end,
+                          numerics::NewmarkStepReport<3, 3>& report) {
+  const double tolerance = system.separated ? 1e-14 : 1e-10;  // m of gap, N of force
+  // Substeps shorter than min_step are ill-conditioned (the Newmark accelerations ~ rounding /
+  // tau^2): a crossing closer than that to the start is put at the start.
+  const double min_step = kMinEventStep * h;
+  State admissible = from;
+  double a = 0.0, fa = from.lambda[2], b = h, fb = end.lambda[2];
+  int side = 0;
+  for (int iteration = 0; iteration < 100 && fa > tolerance && b - a > 1e-12 * h; ++iteration) {
+    double tau = b - fb * (b - a) / (fb - fa);
+    if (!(tau > a && tau < b)) tau = 0.5 * (a + b);
+    if (a == 0.0) tau = std::max(tau, min_step);
+    if (tau >= b) break;  // the crossing lies within min_step of the start
+    State trial = from;
+    const auto step = numerics::newmark_step(system, newton, trial, tau);
+    report.iterations += step.iterations;
+    if (!step.ok()) {
+      report = step;
+      return false;
+    }
+    trial.t = from.t + tau;
+    const double f = trial.lambda[2];
+    if (f < 0.0) {
+      b = tau;
+      fb = f;
+      if (side == -1) fa *= 0.5;
+      side = -1;
+    } else {
+      a = tau;
+      fa = f;
+      admissible = trial;
+      if (side == +1) fb *= 0.5;
+      side = +1;
+    }
+  }
+  end = admissible;
+  return true;
+}
+
+// Normal row G = (m_x, m_y, (T rho'_C) x m) of the contact at the closest points (xc, x'c):
+// the gap rate is G qd and the contact force N m acts on the tibia as N G^T.
+Eigen::Vector3d normal_row(const ForwardKneeModel& model, const Eigen::Vector3d& q, double xc,
+                           double xpc) {
+  const double p = model.femur_profile.slope(xc);
+  const double inv_norm = 1.0 / std::sqrt(1.0 + p * p);
+  const double mx = -p * inv_norm, my = inv_norm;
+  const double c = std::cos(q[2]), s = std::sin(q[2]);
+  const double f2 = model.tibia_profile.value(xpc);
+  const double arm_x = c * xpc - s * f2, arm_y = s * xpc + c * f2;
+  return Eigen::Vector3d(mx, my, arm_x * my - arm_y * mx);
+}
+
+// Closest points and gap (xc, x'c, g) at a fixed pose q: rows 3-5 of the separated system by
+// Newton with the exact (Jet) Jacobian, from `lambda` as the first guess.
+bool closest_points(const KneeContactSystem& flight, const Eigen::Vector3d& q, double t,
+                    Eigen::Vector3d& lambda) {
+  using Jet = ceres::Jet<double, 3>;
+  Eigen::Matrix<Jet, 3, 1> qj, zero, lj;
+  for (int i = 0; i < 3; ++i) {
+    qj[i] = Jet(q[i]);
+    zero[i] = Jet(0.0);
+  }
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    for (int i = 0; i < 3; ++i) lj[i] = Jet(lambda[i], i);
+    Eigen::Matrix<Jet, 6, 1> r;
+    flight.residual(qj, zero, zero, lj, t, r);
+    Eigen::Vector3d f;
+    Eigen::Matrix3d jacobian;
+    for (int i = 0; i < 3; ++i) {
+      f[i] = r[3 + i].a;
+      jacobian.row(i) = r[3 + i].v.transpose();
+    }
+    const Eigen::Vector3d step = jacobian.partialPivLu().solve(-f);
+    if (!step.allFinite()) return false;
+    lambda += step;
+    if (step.cwiseAbs().maxCoeff() < 1e-15) return true;
+  }
+  return true;  // at rounding: the last steps only shuffle the last bits
+}
+
+// Generalized applied and ligament forces F(q, t) (the contact excluded): minus rows 0-2 of the
+// separated residual at zero acceleration.
+Eigen::Vector3d free_forces(const KneeContactSystem& flight, const Eigen::Vector3d& q, double t,
+                            const Eigen::Vector3d& lambda) {
+  Eigen::Matrix<double, 6, 1> r;
+  flight.residual(q, Eigen::Vector3d::Zero().eval(), Eigen::Vector3d::Zero().eval(), lambda, t, r);
+  return -r.head<3>();
+}
+
+// Impact at the state (flight, gap ~ 0): applies the law's impulse to qd and fills the record.
+// A plastic impact closes the contact when the consistent N >= 0 (then `closes`, qdd and
+// lambda[2] = N are set); otherwise the state stays in flight (lambda[2] = gap). False when the
+// contact geometry cannot be solved.
+bool apply_impact(const KneeContactSystem& flight, const ImpactModel& law, State& state,
+                  ImpactRecord& record, bool& closes) {
+  const ForwardKneeModel& model = *flight.model;
+  const Eigen::Vector3d mass(model.tibia_mass_kg, model.tibia_mass_kg, model.tibia_inertia_kgm2);
+  const Eigen::Vector3d inverse_mass = mass.cwiseInverse();
+  const Eigen::Vector3d row = normal_row(model, state.q, state.lambda[0], state.lambda[1]);
+  const auto kinetic = [&](const Eigen::Vector3d& qd) {
+    return 0.5 * qd.dot(mass.cwiseProduct(qd));
+  };
+  record.t_s = state.t;
+  record.approach_speed_m_per_s = -row.dot(state.qd);
+  record.effective_mass_kg = 1.0 / row.dot(inverse_mass.cwiseProduct(row));
+  record.restitution = law.restitution_at(record.approach_speed_m_per_s);
+  const double before = kinetic(state.qd);
+  const double impulse =
+      (1.0 + record.restitution) * record.effective_mass_kg * record.approach_speed_m_per_s;
+  state.qd += inverse_mass.cwiseProduct(row) * impulse;
+  record.rebound_speed_m_per_s = row.dot(state.qd);
+  record.energy_lost_J = before - kinetic(state.qd);
+  closes = false;
+  if (record.restitution > 0.0) return true;  // rebounds: flight on, the forces do not change
+  // Plastic: consistent accelerations of the closed contact, [M -G^T; G 0] (qdd, N) = (F, -h),
+  // h = qd' H qd = d/ds (G(q + s qd) qd) at s = 0 by central differences.
+  const double s = 1e-6;  // s; displacements ~1e-6 m: truncation ~1e-12, rounding ~1e-10 relative
+  Eigen::Vector3d plus = state.lambda, minus = state.lambda;
+  if (!closest_points(flight, state.q + s * state.qd, state.t, plus) ||
+      !closest_points(flight, state.q - s * state.qd, state.t, minus))
+    return false;
+  const double curvature_term = (normal_row(model, state.q + s * state.qd, plus[0], plus[1]) -
+                                 normal_row(model, state.q - s * state.qd, minus[0], minus[1]))
+                                    .dot(state.qd) /
+                                (2.0 * s);
+  const Eigen::Vector3d force = free_forces(flight, state.q, state.t, state.lambda);
+  // Schur complement: N = -(G M^-1 F + h) m_eff; qdd = M^-1 (F + N G^T).
+  const double normal =
+      -(row.dot(inverse_mass.cwiseProduct(force)) + curvature_term) * record.effective_mass_kg;
+  if (!std::isfinite(normal)) return false;
+  record.captured = normal >= 0.0;
+  if (!record.captured) return true;  // touches with zero normal speed and separates again
+  state.qdd = inverse_mass.cwiseProduct(force + normal * row);
+  state.lambda[2] = normal;
+  closes = true;
+  return true;
+}
+
 }  // namespace
 
 const char* stop_name(ForwardStop stop) {
@@ -106,6 +253,16 @@ const std::vector<std::string>& forward_columns() {
   return columns;
 }
 
+const std::vector<std::string>& forward_columns_with_separation() {
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> c = forward_columns();
+    c.push_back("gap_m");
+    c.push_back("energy_lost_J");
+    return c;
+  }();
+  return columns;
+}
+
 ForwardRun run_forward(const ForwardCase& forward_case) {
   validate(forward_case);
   numerics::validate(forward_case.newton);
@@ -113,15 +270,19 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
   const KneePose start = initial_pose(model, forward_case.initial_xc_m, forward_case.initial_xpc_m);
   set_slack_lengths(model, start);
   const LoadPulse& pulse = forward_case.pulse;
-  const KneeContactSystem system{&model, &pulse};
+  const KneeContactSystem in_contact{&model, &pulse, false};
+  const KneeContactSystem in_flight{&model, &pulse, true};
+  const numerics::NewmarkOptions& newton = forward_case.newton;
+  const bool separating = forward_case.unilateral_contact && forward_case.separation;
   const double dt = forward_case.dt_s;
 
   State state;
   state.q << start.x0, start.y0, start.alpha;
   state.lambda << start.xc, start.xpc, 0.0;  // at rest, springs slack, P(0) = 0: N = 0, qdd = 0
+  bool separated = false;
 
   ForwardRun run;
-  run.table.columns = forward_columns();
+  run.table.columns = separating ? forward_columns_with_separation() : forward_columns();
   run.ligament_lengths.columns = {"t_s", "len_MC_m", "len_LC_m", "len_AC_m", "len_PC_m"};
   const long max_steps = std::lround(forward_case.end_time_s / dt);
   const std::size_t expected_rows = static_cast<std::size_t>(std::min<long>(max_steps, 200000)) + 1;
@@ -135,51 +296,78 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
   summary.min_contact_N = std::numeric_limits<double>::infinity();
   summary.turning_time_s = std::numeric_limits<double>::quiet_NaN();
 
-  double work = 0.0;
+  double work = 0.0, lost = 0.0;
   long total_iterations = 0;
   const auto record = [&](const State& s, int iterations) {
     const StepOutputs o = step_outputs(model, s);
     const auto& tension = o.tension;
     const double energy = o.internal_energy;
     const double flexion = pose_of(s).flexion_deg();
+    const double contact = separated ? 0.0 : s.lambda[2];
     run.table.rows.push_back({s.t, flexion, s.q[0], s.q[1], s.qdd[0], s.qdd[1], s.qdd[2],
-                              s.lambda[0], s.lambda[1], s.lambda[2], tension[kMC], tension[kLC],
+                              s.lambda[0], s.lambda[1], contact, tension[kMC], tension[kLC],
                               tension[kAC], tension[kPC], static_cast<double>(iterations), energy,
                               work});
+    if (separating) {
+      run.table.rows.back().push_back(separated ? s.lambda[2] : 0.0);
+      run.table.rows.back().push_back(lost);
+    }
     run.ligament_lengths.rows.push_back(
         {s.t, o.length[kMC], o.length[kLC], o.length[kAC], o.length[kPC]});
     summary.end_time_s = s.t;
     summary.min_flexion_deg = std::min(summary.min_flexion_deg, flexion);
     for (int j = 0; j < kLigamentCount; ++j)
       summary.peak_ligament_N[j] = std::max(summary.peak_ligament_N[j], tension[j]);
-    summary.peak_contact_N = std::max(summary.peak_contact_N, s.lambda[2]);
-    summary.min_contact_N = std::min(summary.min_contact_N, s.lambda[2]);
+    summary.peak_contact_N = std::max(summary.peak_contact_N, contact);
+    summary.min_contact_N = std::min(summary.min_contact_N, contact);
+    if (separated) summary.max_gap_m = std::max(summary.max_gap_m, s.lambda[2]);
     if (work > 0.0)
       summary.max_drift_pct =
-          std::max(summary.max_drift_pct, 100.0 * std::abs(energy - work) / work);
+          std::max(summary.max_drift_pct, 100.0 * std::abs(energy + lost - work) / work);
   };
   record(state, 0);
 
   summary.stop = ForwardStop::EndTime;
-  for (long step = 1; step <= max_steps; ++step) {
+  long grid = 0;            // index of the last grid time reached
+  int events_in_a_row = 0;  // events without the time advancing (chatter guard)
+  while (grid < max_steps) {
+    // Next grid time; a remainder under 1e-3 dt after an event joins the following step.
+    long target_index = grid + 1;
+    if (target_index * dt - state.t < kMinEventStep * dt && target_index < max_steps)
+      ++target_index;
+    const double h = static_cast<double>(target_index) * dt - state.t;
+    const KneeContactSystem& system = separated ? in_flight : in_contact;
     State next = state;
-    const auto report = numerics::newmark_step(system, forward_case.newton, next, dt);
-    if (!report.ok()) {
+    auto report = numerics::newmark_step(system, newton, next, h);
+    const auto fail = [&](const numerics::NewmarkStepReport<3, 3>& r) {
       summary.stop = ForwardStop::SolverFailure;
-      run.message = "forward: step to t = " + short_number(report.failed_at) +
-                    " s failed: " + numerics::describe(report.status) + " (after " +
-                    std::to_string(report.halvings) + " step halvings); last converged state: " +
-                    describe_state(report.last_converged);
+      run.message = "forward: step to t = " + short_number(r.failed_at) +
+                    " s failed: " + numerics::describe(r.status) + " (after " +
+                    std::to_string(r.halvings) +
+                    " step halvings); last converged state: " + describe_state(r.last_converged);
+    };
+    if (!report.ok()) {
+      fail(report);
       break;
     }
-    next.t = static_cast<double>(step) * dt;  // no accumulated round-off in the time grid
+    next.t = static_cast<double>(target_index) * dt;  // no accumulated round-off in the grid
+    bool event = false;
     if (forward_case.unilateral_contact && next.lambda[2] < 0.0) {
-      summary.stop = ForwardStop::ContactWouldPull;
-      run.message =
-          "forward: the contact would have to pull (unilateral contact): " + describe_state(next) +
-          "; last admissible state: " + describe_state(state) +
-          "; the report's model is bilateral (contact: bilateral)";
-      break;
+      if (!separating) {
+        summary.stop = ForwardStop::ContactWouldPull;
+        run.message = "forward: the contact would have to pull (unilateral contact): " +
+                      describe_state(next) + "; last admissible state: " + describe_state(state) +
+                      "; the report's model is bilateral (contact: bilateral)";
+        break;
+      }
+      // Lift-off (N = 0) or impact (g = 0) inside this step: shorten the step to it.
+      numerics::NewmarkStepReport<3, 3> located;
+      if (!locate_zero_crossing(system, newton, state, h, next, located)) {
+        fail(located);
+        break;
+      }
+      report.iterations += located.iterations;
+      event = true;
     }
     if (forward_case.stop_rule == StopRule::TurningPoint &&
         next.t >= forward_case.turning_point_after_s - 1e-9 * dt && next.q[2] > state.q[2]) {
@@ -192,14 +380,47 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
     work += 0.5 * (force_before + force_after).dot(next.q.head<2>() - state.q.head<2>()) +
             0.5 * (pulse.moment(state.t) + pulse.moment(next.t)) * (next.q[2] - state.q[2]);
     total_iterations += report.iterations;
-    ++summary.steps;
+    if (next.t > state.t) {
+      ++summary.steps;
+      events_in_a_row = 0;
+    }
+
     if (report.halvings > 0) ++summary.halved_steps;
+    if (separated) summary.flight_time_s += next.t - state.t;
+    const bool advanced = next.t > state.t;  // an event at the step's start adds no row
     state = next;
-    record(state, report.iterations);
+    if (advanced) record(state, report.iterations);
+    if (!event) grid = target_index;
     if (pose_of(state).flexion_deg() < -forward_case.hyperextension_limit_deg) {  // NaN: never
       summary.stop = ForwardStop::Hyperextension;
       break;
     }
+    if (!event) continue;
+    if (++events_in_a_row > kMaxEventsWithoutProgress) {
+      summary.stop = ForwardStop::SolverFailure;
+      run.message = "forward: the contact opens and closes without time advancing (chatter) at " +
+                    describe_state(state);
+      break;
+    }
+    if (!separated) {  // lift-off: N = 0 here, so the accelerations carry over unchanged
+      ++summary.lift_offs;
+      separated = true;
+      state.lambda[2] = 0.0;  // the gap
+      continue;
+    }
+    ImpactRecord impact;
+    bool closes = false;
+    if (!apply_impact(in_flight, forward_case.impact, state, impact, closes)) {
+      summary.stop = ForwardStop::SolverFailure;
+      run.message =
+          "forward: no consistent contact state after the impact at " + describe_state(state);
+      break;
+    }
+    ++summary.impacts;
+    lost += impact.energy_lost_J;
+    summary.energy_lost_J = lost;
+    run.impacts.push_back(impact);
+    separated = !closes;
   }
   summary.mean_iterations =
       summary.steps > 0 ? static_cast<double>(total_iterations) / summary.steps : 0.0;

@@ -5,7 +5,19 @@
 // (report pp. 106, 127): internal = sum k (L - l)^3 / 3 + Iz alpha'^2 / 2 + M |r0'|^2 / 2;
 // external = work of the applied force and moment, integrated with the trapezoidal rule the
 // integrator itself uses, W += (Fe_k + Fe_k+1)/2 . (r0_k+1 - r0_k) + (Me_k + Me_k+1)/2 (a_k+1 -
-// a_k). Drift = 100 |internal - external| / external (%), over the steps where external > 0.
+// a_k). Drift = 100 |internal + lost - external| / external (%), over the steps where
+// external > 0; lost = the kinetic energy taken by impacts (contact: separating, else 0).
+//
+// Separation (case `contact: separating`, forward_impact.hpp): when N would go below 0 the step is
+// shortened to the instant N = 0 (Illinois root finding on the step length; that state is a row),
+// and the tibia flies free (KneeContactSystem::separated: N = 0, the gap g is the unknown) under
+// its ligaments and the load, still with the Newmark rule. When g would go below 0 the step is
+// shortened to g = 0 (a row, before the impact), the impulse of the impact law is applied, and a
+// plastic (captured) impact closes the contact again with consistent accelerations and N from the
+// acceleration-level constraint G qdd + qd' H qd = 0 (H, the gap's Hessian, by central differences
+// of the closest-point solution along qd); if that N would pull, the flight goes on. The run then
+// returns to the time grid. Event rows lie off the grid; t_s says where. Extra columns with
+// separation: gap_m (0 in contact) and energy_lost_J (cumulative).
 #include <array>
 #include <functional>
 #include <string>
@@ -38,6 +50,12 @@ struct ForwardSummary {
   double mean_iterations = 0.0;  // Newton iterations per step (substeps summed)
   int steps = 0;
   int halved_steps = 0;  // steps that needed halving
+  // Separation only:
+  int lift_offs = 0;
+  int impacts = 0;
+  double energy_lost_J = 0.0;  // by the impacts
+  double max_gap_m = 0.0;
+  double flight_time_s = 0.0;  // total time separated
 };
 
 struct ForwardRun {
@@ -45,6 +63,7 @@ struct ForwardRun {
   NumericTable ligament_lengths;  // t_s, len_MC_m, len_LC_m, len_AC_m, len_PC_m
   ForwardSummary summary;
   std::string message;  // why the run stopped early (ContactWouldPull / SolverFailure), with state
+  std::vector<ImpactRecord> impacts;  // contact: separating, in time order
   bool ok() const {
     return summary.stop == ForwardStop::TurningPoint || summary.stop == ForwardStop::EndTime ||
            summary.stop == ForwardStop::Hyperextension;
@@ -52,6 +71,8 @@ struct ForwardRun {
 };
 
 const std::vector<std::string>& forward_columns();
+// forward_columns() + gap_m, energy_lost_J: the table of a run with separation.
+const std::vector<std::string>& forward_columns_with_separation();
 
 // Integrates one case. Thread-safe (no globals); numerical trouble is reported in the result.
 // Throws InputError only for an invalid case.

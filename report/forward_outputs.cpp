@@ -18,7 +18,11 @@ std::string summary_yaml(const ForwardCase& c, const ForwardRun& run) {
       << ", amplitude_N: " << num(c.pulse.amplitude_N)
       << ", duration_s: " << num(c.pulse.duration_s) << ", moment_Nm: " << num(c.pulse.moment_Nm)
       << "}\n";
-  out << "contact: " << (c.unilateral_contact ? "unilateral" : "bilateral") << "\n";
+  out << "contact: "
+      << (c.separation           ? "separating"
+          : c.unilateral_contact ? "unilateral"
+                                 : "bilateral")
+      << "\n";
   out << "dt_s: " << num(c.dt_s) << "\n";
   out << "hyperextension_limit_deg: "
       << (std::isnan(c.hyperextension_limit_deg) ? std::string("null")
@@ -41,6 +45,26 @@ std::string summary_yaml(const ForwardCase& c, const ForwardRun& run) {
   out << "mean_newton_iterations: " << num(s.mean_iterations) << "\n";
   out << "steps: " << s.steps << "\n";
   out << "halved_steps: " << s.halved_steps << "\n";
+  if (c.separation) {
+    out << "impact_law: {law: " << impact_law_name(c.impact.law)
+        << ", restitution: " << num(c.impact.restitution)
+        << ", hunt_crossley_alpha_s_per_m: " << num(c.impact.hunt_crossley_alpha_s_per_m)
+        << ", capture_speed_m_per_s: " << num(c.impact.capture_speed_m_per_s) << "}\n";
+    out << "lift_offs: " << s.lift_offs << "\n";
+    out << "flight_time_s: " << num(s.flight_time_s) << "\n";
+    out << "max_gap_m: " << num(s.max_gap_m) << "\n";
+    out << "energy_lost_J: " << num(s.energy_lost_J) << "\n";
+    out << "impacts:";
+    if (run.impacts.empty()) out << " []";
+    out << "\n";
+    for (const ImpactRecord& i : run.impacts)
+      out << "  - {t_s: " << num(i.t_s)
+          << ", approach_speed_m_per_s: " << num(i.approach_speed_m_per_s)
+          << ", restitution: " << num(i.restitution)
+          << ", effective_mass_kg: " << num(i.effective_mass_kg)
+          << ", energy_lost_J: " << num(i.energy_lost_J)
+          << ", captured: " << (i.captured ? "true" : "false") << "}\n";
+  }
   return out.str();
 }
 

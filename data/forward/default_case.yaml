@@ -31,7 +31,14 @@ load:
   amplitude_N: 20.0
   duration_s: 0.15                    # Figs 53 and 55: rectangular, 20 N, 0.15 s
   moment_Nm: 0.0
-contact: bilateral                    # bilateral (the report) | unilateral (stop when N < 0)
+# bilateral (the report) | unilateral (stop when N < 0) | separating (when N would go below 0
+# the tibia flies free under its ligaments and the load, and re-contacts by `impact`)
+contact: bilateral
+impact:                               # re-contact of contact: separating (forward_impact.hpp)
+  law: restitution                    # restitution (constant e) | hunt_crossley (e from alpha v)
+  restitution: 0.0                    # Newton's e in [0, 1]; 0 = plastic, contact closes again
+  hunt_crossley_alpha_s_per_m: 0.0    # hunt_crossley: alpha, s/m
+  capture_speed_m_per_s: 1.0e-3       # slower approaches are plastic (ends a rebound sequence)
 solver:
   dt_s: 1.0e-4
   tolerance: 1.0e-4                   # relative increment, 0.01 %

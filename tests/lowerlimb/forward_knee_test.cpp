@@ -200,6 +200,30 @@ TEST_F(ForwardCaseFile, CruciateStiffnessAssignmentIsAnOption) {
   EXPECT_NE(error_of(twice).find("given twice"), std::string::npos) << error_of(twice);
 }
 
+TEST_F(ForwardCaseFile, SeparationAndImpactLawOptions) {
+  const ForwardCase bundled_case_ = read_forward_case(bundled_case());
+  EXPECT_FALSE(bundled_case_.separation);
+  EXPECT_EQ(bundled_case_.impact.law, ImpactLaw::Restitution);
+  EXPECT_EQ(bundled_case_.impact.restitution, 0.0);
+  const ForwardCase c = read_forward_case(edited("contact: bilateral",
+                                                 "contact: separating\nimpact: {law: "
+                                                 "hunt_crossley, hunt_crossley_alpha_s_per_m: "
+                                                 "0.3, capture_speed_m_per_s: 2.0e-3}"));
+  EXPECT_TRUE(c.unilateral_contact);
+  EXPECT_TRUE(c.separation);
+  EXPECT_EQ(c.impact.law, ImpactLaw::HuntCrossley);
+  EXPECT_DOUBLE_EQ(c.impact.hunt_crossley_alpha_s_per_m, 0.3);
+  EXPECT_DOUBLE_EQ(c.impact.capture_speed_m_per_s, 2e-3);
+  EXPECT_NE(
+      error_of(edited("  restitution: 0.0", "  restitution: 1.5")).find("'impact.restitution'"),
+      std::string::npos);
+  EXPECT_NE(error_of(edited("law: restitution", "law: sticky")).find("'impact.law'"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited("capture_speed_m_per_s: 1.0e-3", "capture_speed_m_per_s: 0"))
+                .find("'impact.capture_speed_m_per_s'"),
+            std::string::npos);
+}
+
 TEST_F(ForwardCaseFile, MalformedYamlAndMissingFileAreInputErrors) {
   EXPECT_NE(error_of(edited("model:\n", "model: [\n")).find("not valid YAML"), std::string::npos);
   EXPECT_NE(error_of((folder_ / "nope.yaml").string()).find("cannot open"), std::string::npos);

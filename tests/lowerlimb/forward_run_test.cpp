@@ -226,6 +226,114 @@ TEST(ForwardContact, UnilateralContactThatWouldPullStopsWithTimeAndState) {
   for (double n : run.table.column("contact_N")) EXPECT_GE(n, 0.0);  // never a pulling row
 }
 
+ForwardCase separating(double restitution) {
+  ForwardCase c = bundled();
+  c.unilateral_contact = c.separation = true;
+  c.impact.law = ImpactLaw::Restitution;
+  c.impact.restitution = restitution;
+  return c;
+}
+
+// Every row balances (internal + lost = external work to 0.01 %), the contact never pulls, the
+// bodies never overlap, and each impact takes exactly the law's (1 - e^2) m_eff v^2 / 2.
+void expect_separation_accounted(const ForwardRun& run, double restitution) {
+  const auto t = run.table.column("t_s"), n = run.table.column("contact_N"),
+             gap = run.table.column("gap_m"), lost = run.table.column("energy_lost_J"),
+             internal = run.table.column("energy_internal_J"),
+             work = run.table.column("work_external_J");
+  ASSERT_EQ(n.size(), t.size());
+  std::size_t impact = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_GE(n[k], 0.0) << t[k];
+    EXPECT_GE(gap[k], -1e-12) << t[k];
+    EXPECT_TRUE(n[k] == 0.0 || gap[k] == 0.0) << t[k];
+    if (work[k] > 0.0) {
+      EXPECT_LT(std::abs(internal[k] + lost[k] - work[k]), 1e-4 * work[k]) << t[k];
+    }
+    if (k == 0) continue;
+    EXPECT_GT(t[k], t[k - 1]);
+    // Energy leaves only at an impact: between rows, by the impacts that lie between them.
+    double taken = 0.0;
+    while (impact < run.impacts.size() && run.impacts[impact].t_s < t[k]) {
+      taken += run.impacts[impact].energy_lost_J;
+      ++impact;
+    }
+    EXPECT_NEAR(lost[k] - lost[k - 1], taken, 1e-15) << t[k];
+  }
+  double total = 0.0;
+  for (const ImpactRecord& i : run.impacts) {
+    const double v = i.approach_speed_m_per_s;
+    EXPECT_GT(v, 0.0);
+    const double e = v >= 1e-3 ? restitution : 0.0;  // the capture speed
+    EXPECT_EQ(i.restitution, e);
+    // Tolerances: rounding of G qd (|qd| < 10) and of a difference of kinetic energies (< 1 J).
+    EXPECT_NEAR(i.rebound_speed_m_per_s, e * v, 1e-12 * v + 1e-15);
+    EXPECT_NEAR(i.energy_lost_J, 0.5 * (1.0 - e * e) * i.effective_mass_kg * v * v,
+                1e-9 * i.energy_lost_J + 1e-15);
+    EXPECT_GT(i.effective_mass_kg, 0.0);
+    EXPECT_LE(i.effective_mass_kg, 3.1479);  // at most the tibia's mass
+    total += i.energy_lost_J;
+  }
+  EXPECT_DOUBLE_EQ(run.summary.energy_lost_J, total);
+}
+
+TEST(ForwardSeparation, TibiaLiftsOffFliesAndRecontactsPlastically) {
+  // The default pulse: with every spring slack at the start the contact would pull (the bilateral
+  // run's N dips below 0); separating, the tibia flies until the springs bring it back.
+  const ForwardRun run = run_forward(separating(0.0));
+  ASSERT_TRUE(run.ok()) << run.message;
+  EXPECT_EQ(run.summary.stop, ForwardStop::TurningPoint);
+  EXPECT_GE(run.summary.lift_offs, 1);
+  EXPECT_GE(run.summary.impacts, 1);
+  EXPECT_GT(run.summary.max_gap_m, 1e-6);
+  EXPECT_GT(run.summary.flight_time_s, 0.01);
+  EXPECT_GT(run.summary.energy_lost_J, 0.0);
+  EXPECT_EQ(run.summary.min_contact_N, 0.0);
+  ASSERT_FALSE(run.impacts.empty());
+  EXPECT_TRUE(run.impacts.back().captured);  // plastic: the contact closes again...
+  const auto t = run.table.column("t_s"), n = run.table.column("contact_N");
+  bool loaded_after = false;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    loaded_after = loaded_after || (t[k] > run.impacts.back().t_s && n[k] > 100.0);
+  EXPECT_TRUE(loaded_after);  // ...and carries the load to the turning point
+  expect_separation_accounted(run, 0.0);
+  // The bilateral run never separates and has no extra columns.
+  const ForwardRun bilateral = run_forward(bundled());
+  EXPECT_EQ(bilateral.table.columns, forward_columns());
+  EXPECT_EQ(bilateral.summary.impacts, 0);
+}
+
+TEST(ForwardSeparation, ElasticReboundsLoseTheLawsEnergyAndEndCaptured) {
+  const ForwardRun run = run_forward(separating(0.5));
+  ASSERT_TRUE(run.ok()) << run.message;
+  ASSERT_GE(run.summary.impacts, 2);  // at least one rebound, then capture
+  EXPECT_EQ(run.impacts.front().restitution, 0.5);
+  EXPECT_TRUE(run.impacts.back().captured);
+  expect_separation_accounted(run, 0.5);
+  // The rebound costs less than the plastic impact at the same first approach.
+  const ForwardRun plastic = run_forward(separating(0.0));
+  ASSERT_FALSE(plastic.impacts.empty());
+  EXPECT_NEAR(run.impacts.front().approach_speed_m_per_s,
+              plastic.impacts.front().approach_speed_m_per_s, 1e-12);
+  EXPECT_NEAR(run.impacts.front().energy_lost_J, 0.75 * plastic.impacts.front().energy_lost_J,
+              1e-12 * plastic.impacts.front().energy_lost_J);
+}
+
+TEST(ForwardSeparation, HuntCrossleyRestitutionFollowsTheImpactSpeed) {
+  ForwardCase c = separating(0.0);
+  c.impact.law = ImpactLaw::HuntCrossley;
+  c.impact.hunt_crossley_alpha_s_per_m = 0.4;  // e = 1 - alpha v for small alpha v
+  const ForwardRun run = run_forward(c);
+  ASSERT_TRUE(run.ok()) << run.message;
+  ASSERT_FALSE(run.impacts.empty());
+  const ImpactRecord& first = run.impacts.front();
+  ASSERT_GT(first.approach_speed_m_per_s, 1e-3);
+  EXPECT_NEAR(first.restitution, 1.0 - 0.4 * first.approach_speed_m_per_s,
+              0.1 * 0.4 * first.approach_speed_m_per_s);
+  EXPECT_NEAR(first.rebound_speed_m_per_s, first.restitution * first.approach_speed_m_per_s, 1e-12);
+  EXPECT_TRUE(run.impacts.back().captured);
+}
+
 TEST(ForwardSolver, NonConvergenceStopsWithTimeAndStateAndNoUnconvergedRow) {
   ForwardCase c = bundled();
   c.newton.max_iterations = 1;
