@@ -1,6 +1,7 @@
 // Forward knee model timings (lowerlimb/forward_run.hpp): one default response (dt = 1e-4 s to
-// the turning point; target <= 20 ms) and the report's whole 30-case sweep (target <= 1 s).
-// Counters: steps and Newton iterations per step.
+// the turning point; target < 5 ms) and the report's whole 30-case sweep (target <= 1 s).
+// Counters: steps, corrections per step and Jacobian factorisations per step (the Newton matrix
+// is reused between steps, numerics/newmark.hpp).
 #include <benchmark/benchmark.h>
 
 #include "lowerlimb/forward_run.hpp"
@@ -18,7 +19,8 @@ void BM_ForwardDefaultResponse(benchmark::State& state) {
     benchmark::DoNotOptimize(run.table.rows.data());
   }
   state.counters["steps"] = summary.steps;
-  state.counters["newton_per_step"] = summary.mean_iterations;
+  state.counters["corrections_per_step"] = summary.mean_iterations;
+  state.counters["jacobians_per_step"] = summary.mean_jacobians;
 }
 BENCHMARK(BM_ForwardDefaultResponse)->Unit(benchmark::kMillisecond);
 
@@ -32,7 +34,7 @@ void BM_ForwardSweep(benchmark::State& state) {
     for (const auto& e : sweep.entries) iterations += e.summary.mean_iterations / 30.0;
     benchmark::DoNotOptimize(sweep.table.rows.data());
   }
-  state.counters["newton_per_step"] = iterations;
+  state.counters["corrections_per_step"] = iterations;
 }
 BENCHMARK(BM_ForwardSweep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 

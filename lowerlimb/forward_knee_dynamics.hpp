@@ -14,12 +14,25 @@
 // (xc, x'c) stay the points with colinear normals (the contact-to-be) and g their distance.
 // JNTMDL iterates 22 unknowns (adding insertion coordinates, normals, surface heights and
 // slopes as auxiliary variables); eliminating them gives exactly this 6 x 6 system.
+#include <ceres/jet.h>
 #include <Eigen/Dense>
+
+#include <cmath>
 
 #include "lowerlimb/forward_knee_model.hpp"
 #include "lowerlimb/forward_pulse.hpp"
 
 namespace jointload::lowerlimb {
+
+// sin and cos of one angle with one libm sincos (Jets: both derivatives from the same pair).
+inline void sin_cos(double x, double& s, double& c) { ::sincos(x, &s, &c); }
+template <int N>
+void sin_cos(const ceres::Jet<double, N>& x, ceres::Jet<double, N>& s, ceres::Jet<double, N>& c) {
+  double sv, cv;
+  ::sincos(x.a, &sv, &cv);
+  s = ceres::Jet<double, N>(sv, cv * x.v);
+  c = ceres::Jet<double, N>(cv, -sv * x.v);
+}
 
 struct KneeContactSystem {
   static constexpr int kDynamic = 3;
@@ -34,8 +47,6 @@ struct KneeContactSystem {
   void residual(const Eigen::Matrix<T, 3, 1>& q, const Eigen::Matrix<T, 3, 1>& /*qd*/,
                 const Eigen::Matrix<T, 3, 1>& qdd, const Eigen::Matrix<T, 3, 1>& lambda, double t,
                 Eigen::Matrix<T, 6, 1>& r) const {
-    using std::cos;
-    using std::sin;
     using std::sqrt;
     const T& x0 = q[0];
     const T& y0 = q[1];
@@ -44,7 +55,8 @@ struct KneeContactSystem {
     const T& xpc = lambda[1];
     const T normal = separated ? T(0.0) : lambda[2];
     const T gap = separated ? lambda[2] : T(0.0);
-    const T c = cos(alpha), s = sin(alpha);
+    T s, c;
+    sin_cos(alpha, s, c);
 
     const T f1 = model->femur_profile.value(xc);
     const T p = model->femur_profile.slope(xc);
@@ -67,7 +79,7 @@ struct KneeContactSystem {
       sum_fy += force.y();
       sum_moment += arm_x * force.y() - arm_y * force.x();
     }
-    const Eigen::Matrix<T, 2, 1> applied = pulse->force(t, alpha);
+    const Eigen::Matrix<T, 2, 1> applied = pulse->force_from_direction(t, c, s);
 
     r[0] = model->tibia_mass_kg * qdd[0] - applied.x() - contact_x - sum_fx;
     r[1] = model->tibia_mass_kg * qdd[1] - applied.y() - contact_y - sum_fy;

@@ -297,7 +297,7 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
   summary.turning_time_s = std::numeric_limits<double>::quiet_NaN();
 
   double work = 0.0, lost = 0.0;
-  long total_iterations = 0;
+  long total_iterations = 0, total_jacobians = 0;
   const auto record = [&](const State& s, int iterations) {
     const StepOutputs o = step_outputs(model, s);
     const auto& tension = o.tension;
@@ -328,6 +328,7 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
   record(state, 0);
 
   summary.stop = ForwardStop::EndTime;
+  numerics::NewmarkJacobianCache<3, 3> contact_cache, flight_cache;  // one Newton matrix each
   long grid = 0;            // index of the last grid time reached
   int events_in_a_row = 0;  // events without the time advancing (chatter guard)
   while (grid < max_steps) {
@@ -338,7 +339,8 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
     const double h = static_cast<double>(target_index) * dt - state.t;
     const KneeContactSystem& system = separated ? in_flight : in_contact;
     State next = state;
-    auto report = numerics::newmark_step(system, newton, next, h);
+    auto report =
+        numerics::newmark_step(system, newton, next, h, separated ? &flight_cache : &contact_cache);
     const auto fail = [&](const numerics::NewmarkStepReport<3, 3>& r) {
       summary.stop = ForwardStop::SolverFailure;
       run.message = "forward: step to t = " + short_number(r.failed_at) +
@@ -380,6 +382,7 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
     work += 0.5 * (force_before + force_after).dot(next.q.head<2>() - state.q.head<2>()) +
             0.5 * (pulse.moment(state.t) + pulse.moment(next.t)) * (next.q[2] - state.q[2]);
     total_iterations += report.iterations;
+    total_jacobians += report.jacobians;
     if (next.t > state.t) {
       ++summary.steps;
       events_in_a_row = 0;
@@ -406,6 +409,7 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
       ++summary.lift_offs;
       separated = true;
       state.lambda[2] = 0.0;  // the gap
+      state.lambda_rate.setZero();
       continue;
     }
     ImpactRecord impact;
@@ -416,6 +420,7 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
           "forward: no consistent contact state after the impact at " + describe_state(state);
       break;
     }
+    state.lambda_rate.setZero();
     ++summary.impacts;
     lost += impact.energy_lost_J;
     summary.energy_lost_J = lost;
@@ -424,6 +429,8 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
   }
   summary.mean_iterations =
       summary.steps > 0 ? static_cast<double>(total_iterations) / summary.steps : 0.0;
+  summary.mean_jacobians =
+      summary.steps > 0 ? static_cast<double>(total_jacobians) / summary.steps : 0.0;
   return run;
 }
 

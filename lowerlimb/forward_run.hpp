@@ -47,7 +47,10 @@ struct ForwardSummary {
   double peak_contact_N = 0.0;
   double min_contact_N = 0.0;
   double max_drift_pct = 0.0;
-  double mean_iterations = 0.0;  // Newton iterations per step (substeps summed)
+  // Per step (substeps summed): corrections (Newton iterations and chord corrections with a
+  // reused Newton matrix, numerics/newmark.hpp) and, among them, Jacobian factorisations.
+  double mean_iterations = 0.0;
+  double mean_jacobians = 0.0;
   int steps = 0;
   int halved_steps = 0;  // steps that needed halving
   // Separation only:

@@ -38,6 +38,14 @@
 // row- and column-equilibrated before its LU factorisation; a smallest-to-largest pivot ratio
 // below kSingularPivotRatio counts as singular.
 //
+// Reusing the Newton matrix (optional: pass a NewmarkJacobianCache to newmark_step): the
+// factorisation of the last Newton iteration is kept, and a later step of the same length first
+// tries chord corrections with it (a plain residual and a back-substitution each, no Jacobian).
+// The step is accepted by the same tests as Newton's, and only when every row's residual reaches
+// its rounding floor or the tolerances with a small last increment; when a correction does not
+// shrink the residual by kReuseContraction, Newton with a fresh Jacobian takes over from there
+// (and refreshes the cache). The converged point is the same to rounding; only the work differs.
+//
 // Failure handling: when Newton does not converge (iteration limit, singular matrix, non-finite
 // numbers) the step is retried as two half steps, recursively up to max_halvings levels. If that
 // fails too, the step returns a status naming the reason, the time reached and the last converged
@@ -68,6 +76,11 @@ const char* describe(StepStatus status);
 inline constexpr double kSingularPivotRatio = 1e-13;
 inline constexpr double kRoundingFloor = 64.0;  // machine epsilons, see above
 inline constexpr int kMaxChordSteps = 4;
+inline constexpr int kMaxReusedCorrections = 6;  // with a kept Newton matrix, before Newton
+// A reused-matrix correction must shrink the residual this much, else the matrix is refreshed
+// (a looser bound keeps old matrices longer and needs more corrections: the cost is about equal
+// from 0.003 to 0.03, and higher at 0.25).
+inline constexpr double kReuseContraction = 0.01;
 
 template <int N, int M>
 struct NewmarkState {
@@ -78,12 +91,28 @@ struct NewmarkState {
   DynamicVector qd = DynamicVector::Zero();
   DynamicVector qdd = DynamicVector::Zero();
   AlgebraicVector lambda = AlgebraicVector::Zero();
+  // d lambda / dt over the last step, for the predictor (zero: none yet; reset it where lambda
+  // jumps or changes meaning).
+  AlgebraicVector lambda_rate = AlgebraicVector::Zero();
+};
+
+// Factorised, equilibrated Newton matrix of the last Newton iteration (see above).
+template <int N, int M>
+struct NewmarkJacobianCache {
+  using Matrix = Eigen::Matrix<double, N + M, N + M>;
+  using Vector = Eigen::Matrix<double, N + M, 1>;
+  bool valid = false;
+  double dt = 0.0;  // step length it was formed for (the inertia columns scale with 1/dt^2)
+  Eigen::PartialPivLU<Matrix> lu;
+  Vector row_scale = Vector::Ones(), column_scale = Vector::Ones();
+  Matrix magnitude = Matrix::Zero();  // |dR/du| before equilibration (rounding floors)
 };
 
 template <int N, int M>
 struct NewmarkStepReport {
   StepStatus status = StepStatus::Converged;
-  int iterations = 0;                 // Newton iterations, summed over the substeps
+  int iterations = 0;                 // corrections (Newton or reused-matrix), over the substeps
+  int jacobians = 0;                  // Jacobian evaluations and factorisations among them
   int halvings = 0;                   // deepest halving level used (0: the step went through whole)
   double failed_at = 0;               // on failure: end time of the (sub)step that did not converge
   NewmarkState<N, M> last_converged;  // on failure: the state the failing substep started from
@@ -158,7 +187,9 @@ bool all_finite(const Vector& v) {
 template <class System>
 StepStatus newton_step(const System& system, const NewmarkOptions& options,
                        const NewmarkState<System::kDynamic, System::kAlgebraic>& from, double dt,
-                       NewmarkState<System::kDynamic, System::kAlgebraic>& to, int& iterations) {
+                       NewmarkState<System::kDynamic, System::kAlgebraic>& to, int& iterations,
+                       int& jacobians,
+                       NewmarkJacobianCache<System::kDynamic, System::kAlgebraic>* cache) {
   constexpr int n = System::kDynamic;
   constexpr int m = System::kAlgebraic;
   constexpr int nm = n + m;
@@ -169,10 +200,11 @@ StepStatus newton_step(const System& system, const NewmarkOptions& options,
   const Vector unknown_scale = system.unknown_scale();
   const Vector residual_scale = system.residual_scale();
 
-  // Predictor: constant acceleration.
+  // Predictor: constant acceleration for q, the last step's rate for lambda (one Newton
+  // iteration fewer where the constraint forces change steadily).
   Vector u;
   u.template head<n>() = from.q + dt * from.qd + 0.5 * dt * dt * from.qdd;
-  u.template tail<m>() = from.lambda;
+  u.template tail<m>() = from.lambda + dt * from.lambda_rate;
 
   Vector r, noise_floor, row_scale, column_scale;
   Matrix jacobian;
@@ -182,6 +214,7 @@ StepStatus newton_step(const System& system, const NewmarkOptions& options,
     to.qdd = ops.c_a * to.q - ops.qdd_offset;
     to.qd = ops.c_v * to.q - ops.qd_offset;
     to.lambda = u.template tail<m>();
+    to.lambda_rate = (to.lambda - from.lambda) / dt;
     return StepStatus::Converged;
   };
   const auto residual_ok = [&]() {
@@ -189,10 +222,48 @@ StepStatus newton_step(const System& system, const NewmarkOptions& options,
             (options.residual_tolerance * residual_scale).cwiseMax(noise_floor).array())
         .all();
   };
+  const auto small = [&](const Vector& du) {
+    for (int i = 0; i < nm; ++i)
+      if (std::abs(du[i]) >
+          options.increment_tolerance * std::max(std::abs(u[i]), unknown_scale[i]))
+        return false;
+    return true;
+  };
   iterations = 0;
-  for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
+  jacobians = 0;
+  if (cache && cache->valid && std::abs(dt - cache->dt) <= 1e-9 * cache->dt) {
+    // Chord corrections with the kept matrix; Newton below takes over when they stall.
+    double previous_size = std::numeric_limits<double>::infinity();
+    for (int chord = 0; chord < kMaxReusedCorrections && iterations < options.max_iterations;
+         ++chord) {
+      newmark_residual(system, ops, t, u, r, nullptr);
+      if (!all_finite(r)) break;
+      noise_floor = kRoundingFloor * std::numeric_limits<double>::epsilon() *
+                    (cache->magnitude * u.cwiseAbs().cwiseMax(unknown_scale));
+      const double size = r.cwiseQuotient(noise_floor).cwiseAbs().maxCoeff();
+      if (size <= 1.0) return accept();
+      if (!(size < kReuseContraction * previous_size)) break;
+      previous_size = size;
+      const Vector du =
+          -(cache->lu.solve(r.cwiseProduct(cache->row_scale))).cwiseProduct(cache->column_scale);
+      if (!all_finite(du)) break;
+      u += du;
+      ++iterations;
+      if (small(du) && chord > 0) {  // converged unless the residual says otherwise
+        newmark_residual(system, ops, t, u, r, nullptr);
+        if (all_finite(r) && residual_ok()) return accept();
+      }
+    }
+    if (!all_finite(u)) {
+      u.template head<n>() = from.q + dt * from.qd + 0.5 * dt * dt * from.qdd;
+      u.template tail<m>() = from.lambda + dt * from.lambda_rate;
+    }
+  }
+  for (int iteration = 1 + iterations; iteration <= options.max_iterations; ++iteration) {
     newmark_residual(system, ops, t, u, r, &jacobian);
+    ++jacobians;
     if (!all_finite(r) || !all_finite(jacobian.reshaped())) return StepStatus::NotFinite;
+    if (cache) cache->magnitude = jacobian.cwiseAbs();
     noise_floor = kRoundingFloor * std::numeric_limits<double>::epsilon() *
                   (jacobian.cwiseAbs() * u.cwiseAbs().cwiseMax(unknown_scale));
     if ((r.array() == 0.0).all()) return accept();  // an exact predictor (e.g. at rest)
@@ -214,19 +285,24 @@ StepStatus newton_step(const System& system, const NewmarkOptions& options,
     // Pivot ratio of the equilibrated factorisation: a cheap stand-in for rcond() (whose L1
     // estimate would cost as much as the whole residual evaluation).
     const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
-    if (!(pivots.minCoeff() >= kSingularPivotRatio * pivots.maxCoeff()))
+    if (!(pivots.minCoeff() >= kSingularPivotRatio * pivots.maxCoeff())) {
+      if (cache) cache->valid = false;
       return StepStatus::Singular;
+    }
+    if (cache) {
+      cache->valid = true;
+      cache->dt = dt;
+      cache->lu = lu;
+      cache->row_scale = row_scale;
+      cache->column_scale = column_scale;
+    }
     const auto correction = [&]() -> Vector {
       return -(lu.solve(r.cwiseProduct(row_scale))).cwiseProduct(column_scale);
     };
     const Vector du = correction();
     if (!all_finite(du)) return StepStatus::NotFinite;
     u += du;
-    bool small_increment = true;
-    for (int i = 0; i < nm; ++i)
-      if (std::abs(du[i]) >
-          options.increment_tolerance * std::max(std::abs(u[i]), unknown_scale[i]))
-        small_increment = false;
+    const bool small_increment = small(du);
     newmark_residual(system, ops, t, u, r, nullptr);
     if (!all_finite(r)) return StepStatus::NotFinite;
     double size = r.cwiseQuotient(noise_floor).cwiseAbs().maxCoeff();
@@ -258,11 +334,14 @@ StepStatus newton_step(const System& system, const NewmarkOptions& options,
 template <class System>
 void halving_step(const System& system, const NewmarkOptions& options,
                   NewmarkState<System::kDynamic, System::kAlgebraic>& state, double dt, int depth,
-                  NewmarkStepReport<System::kDynamic, System::kAlgebraic>& report) {
+                  NewmarkStepReport<System::kDynamic, System::kAlgebraic>& report,
+                  NewmarkJacobianCache<System::kDynamic, System::kAlgebraic>* cache) {
   NewmarkState<System::kDynamic, System::kAlgebraic> next;
-  int iterations = 0;
-  const StepStatus status = newton_step(system, options, state, dt, next, iterations);
+  int iterations = 0, jacobians = 0;
+  const StepStatus status =
+      newton_step(system, options, state, dt, next, iterations, jacobians, cache);
   report.iterations += iterations;
+  report.jacobians += jacobians;
   if (status == StepStatus::Converged) {
     state = next;
     return;
@@ -276,9 +355,9 @@ void halving_step(const System& system, const NewmarkOptions& options,
   report.halvings = std::max(report.halvings, depth + 1);
   const double end = state.t + dt;
   NewmarkState<System::kDynamic, System::kAlgebraic> trial = state;
-  halving_step(system, options, trial, 0.5 * dt, depth + 1, report);
+  halving_step(system, options, trial, 0.5 * dt, depth + 1, report, cache);
   if (!report.ok()) return;
-  halving_step(system, options, trial, end - trial.t, depth + 1, report);
+  halving_step(system, options, trial, end - trial.t, depth + 1, report, cache);
   if (!report.ok()) return;
   state = trial;
 }
@@ -286,14 +365,16 @@ void halving_step(const System& system, const NewmarkOptions& options,
 }  // namespace detail
 
 // Advances `state` by dt (halving the step when Newton fails). On failure `state` is unchanged
-// and the report says why, when, and from which converged state.
+// and the report says why, when, and from which converged state. `cache` (optional, one per
+// system and step length) lets a step reuse the last Newton matrix (see above).
 template <class System>
 NewmarkStepReport<System::kDynamic, System::kAlgebraic> newmark_step(
     const System& system, const NewmarkOptions& options,
-    NewmarkState<System::kDynamic, System::kAlgebraic>& state, double dt) {
+    NewmarkState<System::kDynamic, System::kAlgebraic>& state, double dt,
+    NewmarkJacobianCache<System::kDynamic, System::kAlgebraic>* cache = nullptr) {
   NewmarkStepReport<System::kDynamic, System::kAlgebraic> report;
   NewmarkState<System::kDynamic, System::kAlgebraic> trial = state;
-  detail::halving_step(system, options, trial, dt, 0, report);
+  detail::halving_step(system, options, trial, dt, 0, report, cache);
   if (report.ok()) state = trial;
   return report;
 }

@@ -42,7 +42,9 @@ std::string summary_yaml(const ForwardCase& c, const ForwardRun& run) {
   out << "peak_contact_N: " << num(s.peak_contact_N) << "\n";
   out << "min_contact_N: " << num(s.min_contact_N) << "\n";
   out << "max_energy_drift_pct: " << num(s.max_drift_pct) << "\n";
-  out << "mean_newton_iterations: " << num(s.mean_iterations) << "\n";
+  out << "mean_newton_iterations: " << num(s.mean_iterations)
+      << "   # corrections per step, with a reused Newton matrix or a fresh one\n";
+  out << "mean_jacobians: " << num(s.mean_jacobians) << "   # fresh Newton matrices per step\n";
   out << "steps: " << s.steps << "\n";
   out << "halved_steps: " << s.halved_steps << "\n";
   if (c.separation) {
