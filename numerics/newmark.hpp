@@ -24,6 +24,20 @@
 // Newton-Raphson with the Jacobian dR/du = dR/dq + gamma/(beta dt) dR/dqd + 1/(beta dt^2) dR/dqdd
 // (columns of q) and dR/dlambda, obtained in one Jet<double, n + m> evaluation.
 //
+// Generalized-alpha (Chung & Hulbert 1993, in the form of Arnold & Bruls 2007 for constrained
+// systems; alpha_m = alpha_f = 0 is the Newmark rule above): the residual is still solved at
+// t_{k+1} with the true acceleration, and the Newmark operators act on a pseudo-acceleration a,
+//   q_{k+1}  = q_k + dt qd_k + dt^2 ((1/2 - beta) a_k + beta a_{k+1})
+//   qd_{k+1} = qd_k + dt ((1 - gamma) a_k + gamma a_{k+1})
+//   (1 - alpha_m) a_{k+1} + alpha_m a_k = (1 - alpha_f) qdd_{k+1} + alpha_f qdd_k,  a_0 = qdd_0,
+// all linear in q_{k+1}, so a step has the same unknowns and Newton matrix structure. With
+// gamma = 1/2 + alpha_f - alpha_m it is second order; generalized_alpha(rho_inf) picks the
+// parameters with spectral radius rho_inf at infinite frequency (1: no damping, the trapezoidal
+// rule; 0: the highest modes annihilated in one step) and minimal low-frequency damping;
+// hht_alpha(alpha) is the HHT-like member alpha_m = 0. Use them where the trapezoidal rule's
+// undamped step-to-step oscillation of constraint forces (period two steps, from a constraint
+// residual, an inconsistent start or a kink in the load) must die out.
+//
 // Convergence (Engin & Moeinzadeh 1982 accept a step when every increment is <= 0.01 % of the
 // variable): |du_i| <= increment_tolerance * max(|u_i|, unknown_scale_i) for every i; then one
 // chord correction with the same factorisation, and the residual at the accepted point must be
@@ -64,11 +78,20 @@ namespace jointload::numerics {
 struct NewmarkOptions {
   double beta = 0.25;
   double gamma = 0.5;
+  double alpha_m = 0.0;  // generalized-alpha weights (0, 0: Newmark)
+  double alpha_f = 0.0;
   double increment_tolerance = 1e-4;  // relative, 0.01 % as in the report
   double residual_tolerance = 1e-6;   // in units of residual_scale()
   int max_iterations = 100;           // Newton iterations per (sub)step
   int max_halvings = 6;               // step halving depth when Newton fails
 };
+
+// Generalized-alpha with spectral radius rho_inf in [0, 1] at infinite frequency:
+// alpha_m = (2 rho - 1)/(rho + 1), alpha_f = rho/(rho + 1), gamma = 1/2 + alpha_f - alpha_m,
+// beta = (gamma + 1/2)^2 / 4 (Chung & Hulbert 1993). Tolerances as in `base`.
+NewmarkOptions generalized_alpha(double rho_infinity, NewmarkOptions base = {});
+// HHT-like: alpha_m = 0, alpha_f = alpha in [0, 1/3], gamma = 1/2 + alpha, beta = (1 + alpha)^2/4.
+NewmarkOptions hht_alpha(double alpha, NewmarkOptions base = {});
 
 enum class StepStatus { Converged, IterationLimit, Singular, NotFinite };
 const char* describe(StepStatus status);
@@ -94,6 +117,9 @@ struct NewmarkState {
   // d lambda / dt over the last step, for the predictor (zero: none yet; reset it where lambda
   // jumps or changes meaning).
   AlgebraicVector lambda_rate = AlgebraicVector::Zero();
+  // Generalized-alpha pseudo-acceleration a (NaN: not started, a = qdd; reset it to NaN where
+  // qdd is set from outside). Unused by the plain Newmark rule.
+  DynamicVector a = DynamicVector::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 // Factorised, equilibrated Newton matrix of the last Newton iteration (see above).
@@ -122,17 +148,23 @@ struct NewmarkStepReport {
 // Newmark-operator view of one step: from the converged state `from` over dt.
 template <int N>
 struct NewmarkOperators {
-  Eigen::Matrix<double, N, 1> qdd_offset,
-      qd_offset;  // qdd = c_a q - qdd_offset, qd = c_v q - qd_offset
-  double c_a = 0.0, c_v = 0.0;
+  // qdd = c_a q - qdd_offset, qd = c_v q - qd_offset, a = c_pseudo q - a_offset.
+  Eigen::Matrix<double, N, 1> qdd_offset, qd_offset, a_offset;
+  double c_a = 0.0, c_v = 0.0, c_pseudo = 0.0;
 
   template <int M>
   NewmarkOperators(const NewmarkState<N, M>& from, double dt, const NewmarkOptions& o) {
-    c_a = 1.0 / (o.beta * dt * dt);
+    const bool plain = o.alpha_m == 0.0 && o.alpha_f == 0.0;  // a = qdd throughout
+    const Eigen::Matrix<double, N, 1>& a_k = plain || !from.a.allFinite() ? from.qdd : from.a;
+    c_pseudo = 1.0 / (o.beta * dt * dt);
     c_v = o.gamma / (o.beta * dt);
-    qdd_offset = c_a * (from.q + dt * from.qd + dt * dt * (0.5 - o.beta) * from.qdd);
-    // qd = qd_k + dt (1 - gamma) qdd_k + dt gamma (c_a q - qdd_offset)
-    qd_offset = -(from.qd + dt * (1.0 - o.gamma) * from.qdd) + dt * o.gamma * qdd_offset;
+    a_offset = c_pseudo * (from.q + dt * from.qd + dt * dt * (0.5 - o.beta) * a_k);
+    // qd = qd_k + dt (1 - gamma) a_k + dt gamma (c_pseudo q - a_offset)
+    qd_offset = -(from.qd + dt * (1.0 - o.gamma) * a_k) + dt * o.gamma * a_offset;
+    // qdd = ((1 - alpha_m) a + alpha_m a_k - alpha_f qdd_k) / (1 - alpha_f)
+    const double weight = (1.0 - o.alpha_m) / (1.0 - o.alpha_f);
+    c_a = weight * c_pseudo;
+    qdd_offset = weight * a_offset - (o.alpha_m * a_k - o.alpha_f * from.qdd) / (1.0 - o.alpha_f);
   }
 };
 
@@ -215,6 +247,7 @@ StepStatus newton_step(const System& system, const NewmarkOptions& options,
     to.qd = ops.c_v * to.q - ops.qd_offset;
     to.lambda = u.template tail<m>();
     to.lambda_rate = (to.lambda - from.lambda) / dt;
+    to.a = ops.c_pseudo * to.q - ops.a_offset;
     return StepStatus::Converged;
   };
   const auto residual_ok = [&]() {
@@ -231,9 +264,33 @@ StepStatus newton_step(const System& system, const NewmarkOptions& options,
   };
   iterations = 0;
   jacobians = 0;
+  // Chord corrections with one factorisation while they halve the residual (so that constraint
+  // rows end at rounding rather than at the tolerance); keeps the better point when they stall.
+  const auto polish = [&](const auto& correct, double size) {
+    for (int chord = 0; chord < kMaxChordSteps; ++chord) {
+      const Vector before = u, r_before = r;
+      u += correct();
+      newmark_residual(system, ops, t, u, r, nullptr);
+      if (!all_finite(r)) return false;
+      const double next_size = r.cwiseQuotient(noise_floor).cwiseAbs().maxCoeff();
+      if (!(next_size < 0.5 * size)) {  // stagnated at rounding: keep the better point
+        if (!(next_size <= size)) {
+          u = before;
+          r = r_before;
+        }
+        break;
+      }
+      size = next_size;
+    }
+    return true;
+  };
   if (cache && cache->valid && std::abs(dt - cache->dt) <= 1e-9 * cache->dt) {
     // Chord corrections with the kept matrix; Newton below takes over when they stall.
+    const auto reused_correction = [&]() -> Vector {
+      return -(cache->lu.solve(r.cwiseProduct(cache->row_scale))).cwiseProduct(cache->column_scale);
+    };
     double previous_size = std::numeric_limits<double>::infinity();
+    bool small_increment = false;
     for (int chord = 0; chord < kMaxReusedCorrections && iterations < options.max_iterations;
          ++chord) {
       newmark_residual(system, ops, t, u, r, nullptr);
@@ -241,18 +298,17 @@ StepStatus newton_step(const System& system, const NewmarkOptions& options,
       noise_floor = kRoundingFloor * std::numeric_limits<double>::epsilon() *
                     (cache->magnitude * u.cwiseAbs().cwiseMax(unknown_scale));
       const double size = r.cwiseQuotient(noise_floor).cwiseAbs().maxCoeff();
-      if (size <= 1.0) return accept();
+      if (size <= 1.0 || (small_increment && residual_ok())) {  // as Newton's acceptance
+        if (polish(reused_correction, size) && residual_ok()) return accept();
+        break;
+      }
       if (!(size < kReuseContraction * previous_size)) break;
       previous_size = size;
-      const Vector du =
-          -(cache->lu.solve(r.cwiseProduct(cache->row_scale))).cwiseProduct(cache->column_scale);
+      const Vector du = reused_correction();
       if (!all_finite(du)) break;
       u += du;
       ++iterations;
-      if (small(du) && chord > 0) {  // converged unless the residual says otherwise
-        newmark_residual(system, ops, t, u, r, nullptr);
-        if (all_finite(r) && residual_ok()) return accept();
-      }
+      small_increment = small(du);
     }
     if (!all_finite(u)) {
       u.template head<n>() = from.q + dt * from.qd + 0.5 * dt * dt * from.qdd;
@@ -308,24 +364,8 @@ StepStatus newton_step(const System& system, const NewmarkOptions& options,
     double size = r.cwiseQuotient(noise_floor).cwiseAbs().maxCoeff();
     if (!small_increment && size > 1.0) continue;
     // Converged (increments small, or residual at its rounding floor where the increments of an
-    // ill-scaled unknown can no longer shrink): polish with chord steps (same factorisation: a
-    // plain residual and a back-substitution each) while they halve the residual, so that
-    // constraint rows end at rounding rather than at the tolerance.
-    for (int chord = 0; chord < kMaxChordSteps; ++chord) {
-      const Vector before = u;
-      u += correction();
-      newmark_residual(system, ops, t, u, r, nullptr);
-      if (!all_finite(r)) return StepStatus::NotFinite;
-      const double next_size = r.cwiseQuotient(noise_floor).cwiseAbs().maxCoeff();
-      if (!(next_size < 0.5 * size)) {  // stagnated at rounding: keep the better point
-        if (!(next_size <= size)) {
-          u = before;
-          newmark_residual(system, ops, t, u, r, nullptr);
-        }
-        break;
-      }
-      size = next_size;
-    }
+    // ill-scaled unknown can no longer shrink): polish.
+    if (!polish(correction, size)) return StepStatus::NotFinite;
     if (residual_ok()) return accept();
   }
   return StepStatus::IterationLimit;
@@ -380,7 +420,9 @@ NewmarkStepReport<System::kDynamic, System::kAlgebraic> newmark_step(
 }
 
 // Throws std::invalid_argument naming the option when an option is out of range
-// (beta <= 0, gamma < 1/2, tolerances <= 0, iteration limit < 1, halvings < 0).
+// (beta outside (0, 1], gamma outside [1/2, 3/2], alpha_f outside [0, 1/2], alpha_m outside [-1,
+// alpha_f], tolerances
+// <= 0, iteration limit < 1, halvings < 0).
 void validate(const NewmarkOptions& options);
 
 }  // namespace jointload::numerics

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <vector>
 
 namespace jointload::numerics {
 namespace {
@@ -169,6 +171,167 @@ TEST(Newmark, OptionsAreValidated) {
   o = NewmarkOptions{};
   o.increment_tolerance = 0.0;
   EXPECT_THROW(validate(o), std::invalid_argument);
+}
+
+// Two uncoupled linear oscillators q_i'' + w_i^2 q_i = 0 (and a trivial algebraic unknown, so the
+// system has the DAE shape): closed form q_i = cos(w_i t) from q = 1 at rest.
+struct Oscillators {
+  static constexpr int kDynamic = 2;
+  static constexpr int kAlgebraic = 1;
+  double w1 = 2.0, w2 = 3.0;
+  template <class T>
+  void residual(const Eigen::Matrix<T, 2, 1>& q, const Eigen::Matrix<T, 2, 1>& /*qd*/,
+                const Eigen::Matrix<T, 2, 1>& qdd, const Eigen::Matrix<T, 1, 1>& lambda, double,
+                Eigen::Matrix<T, 3, 1>& r) const {
+    r[0] = qdd[0] + w1 * w1 * q[0];
+    r[1] = qdd[1] + w2 * w2 * q[1];
+    r[2] = lambda[0];
+  }
+  Eigen::Vector3d unknown_scale() const { return Eigen::Vector3d(1.0, 1.0, 1.0); }
+  Eigen::Vector3d residual_scale() const { return Eigen::Vector3d(1e-9, 1e-9, 1.0); }
+};
+
+NewmarkState<2, 1> oscillators_start(const Oscillators& o) {
+  NewmarkState<2, 1> s;
+  s.q << 1.0, 1.0;
+  s.qdd << -o.w1 * o.w1, -o.w2 * o.w2;  // consistent (a = qdd at the start)
+  return s;
+}
+
+NewmarkState<2, 1> integrate(const Oscillators& o, const NewmarkOptions& options, double dt,
+                             long steps) {
+  NewmarkState<2, 1> s = oscillators_start(o);
+  for (long k = 0; k < steps; ++k) {
+    const auto report = newmark_step(o, options, s, dt);
+    EXPECT_TRUE(report.ok()) << describe(report.status);
+    if (!report.ok()) break;
+  }
+  return s;
+}
+
+// Amplitude of mode i: sqrt(q^2 + (qd / w)^2) (1 for the exact solution).
+double amplitude(const NewmarkState<2, 1>& s, int i, double w) {
+  return std::hypot(s.q[i], s.qd[i] / w);
+}
+
+TEST(GeneralizedAlpha, ParametersFollowChungAndHulbert) {
+  const NewmarkOptions trapezoidal = generalized_alpha(1.0);
+  EXPECT_DOUBLE_EQ(trapezoidal.alpha_m, 0.5);
+  EXPECT_DOUBLE_EQ(trapezoidal.alpha_f, 0.5);
+  EXPECT_DOUBLE_EQ(trapezoidal.gamma, 0.5);
+  EXPECT_DOUBLE_EQ(trapezoidal.beta, 0.25);
+  const NewmarkOptions half = generalized_alpha(0.5);
+  EXPECT_DOUBLE_EQ(half.alpha_m, 0.0);
+  EXPECT_DOUBLE_EQ(half.alpha_f, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(half.gamma, 0.5 + 1.0 / 3.0);
+  const NewmarkOptions hht = hht_alpha(0.1);
+  EXPECT_DOUBLE_EQ(hht.alpha_m, 0.0);
+  EXPECT_DOUBLE_EQ(hht.gamma, 0.6);
+  EXPECT_DOUBLE_EQ(hht.beta, 0.3025);
+  for (const NewmarkOptions& o : {trapezoidal, half, hht, generalized_alpha(0.0)})
+    EXPECT_NO_THROW(validate(o));
+  EXPECT_THROW(generalized_alpha(1.5), std::invalid_argument);
+  EXPECT_THROW(hht_alpha(0.5), std::invalid_argument);
+  NewmarkOptions bad = half;
+  bad.alpha_m = 0.6;  // above alpha_f: unstable
+  EXPECT_THROW(validate(bad), std::invalid_argument);
+}
+
+TEST(GeneralizedAlpha, SecondOrderOnALinearOscillatorAgainstTheClosedForm) {
+  const Oscillators o;
+  const double end = 2.0;
+  for (const NewmarkOptions& options : {generalized_alpha(0.9), generalized_alpha(0.5),
+                                        generalized_alpha(0.0), hht_alpha(0.1), hht_alpha(0.3)}) {
+    double previous = 0.0;
+    for (double dt : {0.02, 0.01, 0.005, 0.0025}) {
+      const NewmarkState<2, 1> s = integrate(o, options, dt, std::lround(end / dt));
+      EXPECT_NEAR(s.t, end, 1e-9);
+      const double error = std::hypot(s.q[0] - std::cos(o.w1 * end), s.q[1] - std::cos(o.w2 * end));
+      if (previous > 0.0) {
+        EXPECT_GT(previous / error, 3.6) << "rho/alpha_f " << options.alpha_f << " dt " << dt;
+        EXPECT_LT(previous / error, 4.4) << "rho/alpha_f " << options.alpha_f << " dt " << dt;
+      }
+      previous = error;
+    }
+    EXPECT_LT(previous, 1e-3);
+  }
+}
+
+TEST(GeneralizedAlpha, DampsTheHighFrequencyModeAndKeepsTheLowOne) {
+  Oscillators o;
+  o.w1 = 1.0;
+  o.w2 = 1e4;  // w2 dt = 100: unresolved
+  const double dt = 0.01;
+  const long steps = 50;
+  const NewmarkState<2, 1> damped = integrate(o, generalized_alpha(0.5), dt, steps);
+  EXPECT_LT(amplitude(damped, 1, o.w2), 1e-6);         // about 0.5^50
+  EXPECT_NEAR(amplitude(damped, 0, o.w1), 1.0, 1e-4);  // w1 dt = 0.01: hardly touched
+  EXPECT_NEAR(damped.q[0], std::cos(o.w1 * dt * steps), 1e-4);
+  // The trapezoidal rule keeps the high mode's amplitude (spectral radius 1).
+  const NewmarkState<2, 1> undamped = integrate(o, NewmarkOptions{}, dt, steps);
+  EXPECT_NEAR(amplitude(undamped, 1, o.w2), 1.0, 1e-6);
+  // HHT's alpha = 1/3 has rho_inf = 1/2 as well.
+  EXPECT_LT(amplitude(integrate(o, hht_alpha(1.0 / 3.0), dt, steps), 1, o.w2), 1e-6);
+}
+
+TEST(GeneralizedAlpha, RhoOneIsTheTrapezoidalRule) {
+  const Pendulum p;
+  const NewmarkState<2, 1> trapezoidal = integrate(p, NewmarkOptions{}, 1e-3, 0.5);
+  const NewmarkState<2, 1> alpha = integrate(p, generalized_alpha(1.0), 1e-3, 0.5);
+  EXPECT_LT((trapezoidal.q - alpha.q).norm(), 1e-12);
+  EXPECT_NEAR(trapezoidal.lambda[0], alpha.lambda[0], 1e-9 * std::abs(trapezoidal.lambda[0]));
+}
+
+TEST(GeneralizedAlpha, DampsTheStepToStepOscillationOfTheConstraintForce) {
+  // Index-3 pendulum: the trapezoidal rule's tension carries an undamped period-two-steps
+  // oscillation (its velocities satisfy the hidden velocity constraint only approximately; a
+  // wrong start acceleration makes it large); generalized-alpha damps it out. Measure: the third
+  // difference of the tension over the last 50 of 400 steps (its smooth part is ~ dt^3).
+  const Pendulum p;
+  const auto oscillation = [&](const NewmarkOptions& options, double start_acceleration_factor) {
+    NewmarkState<2, 1> s = pendulum_start(p, 0.6);
+    s.qdd *= start_acceleration_factor;
+    std::vector<double> tension;
+    for (int k = 0; k < 400; ++k) {
+      EXPECT_TRUE(newmark_step(p, options, s, 1e-3).ok());
+      tension.push_back(s.lambda[0]);
+    }
+    double worst = 0.0;
+    for (std::size_t k = tension.size() - 50; k < tension.size(); ++k)
+      worst = std::max(worst, std::abs(tension[k] - 3.0 * tension[k - 1] + 3.0 * tension[k - 2] -
+                                       tension[k - 3]) /
+                                  std::abs(tension[k]));
+    return worst;
+  };
+  const NewmarkOptions trapezoidal{};
+  for (const NewmarkOptions& damped : {generalized_alpha(0.8), hht_alpha(0.1)}) {
+    EXPECT_GT(oscillation(trapezoidal, 1.5), 1e-3);  // wrong start: persists
+    EXPECT_LT(oscillation(damped, 1.5), 1e-6);       // ... damped away
+    EXPECT_GT(oscillation(trapezoidal, 1.0), 100.0 * oscillation(damped, 1.0));  // consistent
+  }
+}
+
+TEST(NewmarkJacobianCache, ReusedMatrixGivesTheSameStepsWithFewerJacobians) {
+  const Pendulum p;
+  const NewmarkOptions o;
+  NewmarkState<2, 1> fresh = pendulum_start(p, 0.6), reused = fresh;
+  NewmarkJacobianCache<2, 1> cache;
+  int fresh_jacobians = 0, reused_jacobians = 0;
+  for (int k = 0; k < 500; ++k) {
+    const auto a = newmark_step(p, o, fresh, 1e-3);
+    const auto b = newmark_step(p, o, reused, 1e-3, &cache);
+    ASSERT_TRUE(a.ok() && b.ok());
+    fresh_jacobians += a.jacobians;
+    reused_jacobians += b.jacobians;
+    // Both stop at the rounding floor (kRoundingFloor), not at the same bits, and the undamped
+    // period-two mode of the tension feeds such differences back: ten digits over 500 steps.
+    ASSERT_LT((fresh.q - reused.q).norm(), 1e-10 * p.length) << k;
+    // The tension follows q_{k+1} through the inertia, m (4 / dt^2) dq / |x|, and the trapezoidal
+    // rule's undamped period-two mode keeps every rounding-level difference: 1e-6 relative.
+    ASSERT_NEAR(fresh.lambda[0], reused.lambda[0], 1e-6 * std::abs(fresh.lambda[0])) << k;
+  }
+  EXPECT_EQ(fresh_jacobians, 500);  // one Newton iteration a step from the predictor
+  EXPECT_LT(reused_jacobians, fresh_jacobians * 3 / 5);
 }
 
 }  // namespace
