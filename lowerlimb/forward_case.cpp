@@ -231,6 +231,30 @@ ForwardCase read_forward_case(const std::string& path) {
       in.fail(solver["max_halvings"], "solver.max_halvings", "must be in 0..30");
   }
 
+  // Integrator (numerics/newmark.hpp): newmark (the report's trapezoidal rule, default),
+  // generalized_alpha (solver.rho_infinity) or hht (solver.hht_alpha), with the same tolerances.
+  if (solver["integrator"]) {
+    const std::string integrator = in.text(solver, "integrator", "solver.integrator");
+    if (integrator == "newmark") {
+      out.integrator = Integrator::Newmark;
+    } else if (integrator == "generalized_alpha") {
+      out.integrator = Integrator::GeneralizedAlpha;
+      out.rho_infinity = in.number(solver, "rho_infinity", "solver.rho_infinity");
+      if (!(out.rho_infinity >= 0.0 && out.rho_infinity <= 1.0))
+        in.fail(solver["rho_infinity"], "solver.rho_infinity", "must be in [0, 1]");
+      out.newton = numerics::generalized_alpha(out.rho_infinity, out.newton);
+    } else if (integrator == "hht") {
+      out.integrator = Integrator::Hht;
+      out.hht_alpha = in.number(solver, "hht_alpha", "solver.hht_alpha");
+      if (!(out.hht_alpha >= 0.0 && out.hht_alpha <= 1.0 / 3.0))
+        in.fail(solver["hht_alpha"], "solver.hht_alpha", "must be in [0, 1/3]");
+      out.newton = numerics::hht_alpha(out.hht_alpha, out.newton);
+    } else {
+      in.fail(solver["integrator"], "solver.integrator",
+              "expected newmark, generalized_alpha or hht, got '" + integrator + "'");
+    }
+  }
+
   const YAML::Node stop = in.map(root, "stop", "stop");
   const std::string rule = in.text(stop, "rule", "stop.rule");
   if (rule == "turning_point")

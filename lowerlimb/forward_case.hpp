@@ -22,6 +22,12 @@ enum class StopRule {
   EndTime,       // run to end_time_s
 };
 
+enum class Integrator {
+  Newmark,           // the report's constant-average-acceleration rule (no numerical damping)
+  GeneralizedAlpha,  // numerics::generalized_alpha(rho_infinity)
+  Hht,               // numerics::hht_alpha(hht_alpha)
+};
+
 struct ForwardCase {
   std::string source;      // file the case came from (messages)
   ForwardKneeModel model;  // slack lengths are set by run_forward from the start pose
@@ -34,7 +40,10 @@ struct ForwardCase {
   bool separation = false;
   ImpactModel impact;
   double dt_s = 1e-4;
-  numerics::NewmarkOptions newton;
+  numerics::NewmarkOptions newton;              // tolerances and the integrator's parameters
+  Integrator integrator = Integrator::Newmark;  // what set newton's beta, gamma, alpha_m, alpha_f
+  double rho_infinity = 1.0;                    // GeneralizedAlpha
+  double hht_alpha = 0.0;                       // Hht
   StopRule stop_rule = StopRule::TurningPoint;
   double turning_point_after_s = 0.05;
   double end_time_s = 2.0;  // EndTime: the end; TurningPoint: a cap (stop reason "end_time")

@@ -209,6 +209,7 @@ bool apply_impact(const KneeContactSystem& flight, const ImpactModel& law, State
   record.captured = normal >= 0.0;
   if (!record.captured) return true;  // touches with zero normal speed and separates again
   state.qdd = inverse_mass.cwiseProduct(force + normal * row);
+  state.a.setConstant(std::numeric_limits<double>::quiet_NaN());  // generalized-alpha restarts
   state.lambda[2] = normal;
   closes = true;
   return true;

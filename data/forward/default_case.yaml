@@ -40,6 +40,11 @@ impact:                               # re-contact of contact: separating (forwa
   hunt_crossley_alpha_s_per_m: 0.0    # hunt_crossley: alpha, s/m
   capture_speed_m_per_s: 1.0e-3       # slower approaches are plastic (ends a rebound sequence)
 solver:
+  # newmark: the report's trapezoidal rule (eq. 49-50), no numerical damping | generalized_alpha
+  # (with rho_infinity in [0, 1]: 1 = newmark, lower damps the highest modes, e.g. the
+  # step-to-step oscillation of the contact force) | hht (with hht_alpha in [0, 1/3])
+  integrator: newmark
+  rho_infinity: 0.8                   # generalized_alpha only
   dt_s: 1.0e-4
   tolerance: 1.0e-4                   # relative increment, 0.01 %
   residual_tolerance: 1.0e-6

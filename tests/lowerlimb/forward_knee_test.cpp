@@ -224,6 +224,29 @@ TEST_F(ForwardCaseFile, SeparationAndImpactLawOptions) {
             std::string::npos);
 }
 
+TEST_F(ForwardCaseFile, IntegratorOption) {
+  EXPECT_EQ(read_forward_case(bundled_case()).integrator, Integrator::Newmark);
+  EXPECT_EQ(read_forward_case(bundled_case()).newton.alpha_f, 0.0);
+  const ForwardCase alpha =
+      read_forward_case(edited("integrator: newmark", "integrator: generalized_alpha"));
+  EXPECT_EQ(alpha.integrator, Integrator::GeneralizedAlpha);
+  EXPECT_DOUBLE_EQ(alpha.newton.alpha_f, 0.8 / 1.8);
+  EXPECT_DOUBLE_EQ(alpha.newton.increment_tolerance, 1e-4);  // tolerances kept
+  const ForwardCase hht =
+      read_forward_case(edited("integrator: newmark", "integrator: hht\n  hht_alpha: 0.1"));
+  EXPECT_DOUBLE_EQ(hht.newton.alpha_f, 0.1);
+  EXPECT_DOUBLE_EQ(hht.newton.alpha_m, 0.0);
+  EXPECT_NE(
+      error_of(edited("integrator: newmark", "integrator: euler")).find("'solver.integrator'"),
+      std::string::npos);
+  EXPECT_NE(error_of(edited("integrator: newmark", "integrator: hht")).find("'solver.hht_alpha'"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited("integrator: newmark\n  rho_infinity: 0.8",
+                            "integrator: generalized_alpha\n  rho_infinity: 2"))
+                .find("'solver.rho_infinity'"),
+            std::string::npos);
+}
+
 TEST_F(ForwardCaseFile, MalformedYamlAndMissingFileAreInputErrors) {
   EXPECT_NE(error_of(edited("model:\n", "model: [\n")).find("not valid YAML"), std::string::npos);
   EXPECT_NE(error_of((folder_ / "nope.yaml").string()).find("cannot open"), std::string::npos);

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "lowerlimb/forward_run.hpp"
+#include "numerics/newmark.hpp"
 
 namespace jointload::lowerlimb {
 namespace {
@@ -82,26 +83,29 @@ TEST(ForwardRun, InternalEnergyEqualsExternalWorkAtEveryStep) {
 
 TEST(ForwardRun, HalvingTheStepIsSecondOrder) {
   // The sine pulse is continuous (the rectangle's edges are resolved to the grid: first order).
-  ForwardCase c = with_pulse(PulseShape::DecayingSine, 100.0, 0.05);
-  c.stop_rule = StopRule::EndTime;
-  c.end_time_s = 0.1;
-  const auto end_state = [&](double dt) {
-    c.dt_s = dt;
-    const ForwardRun run = run_forward(c);
-    EXPECT_TRUE(run.ok()) << run.message;
-    const auto& last = run.table.rows.back();
-    EXPECT_NEAR(last[0], 0.1, 1e-12);
-    return Eigen::Vector3d(last[2], last[3], last[1] * M_PI / 180.0);
-  };
-  const Eigen::Vector3d reference = end_state(1.25e-5);
-  double previous = 0.0;
-  for (double dt : {8e-4, 4e-4, 2e-4, 1e-4}) {
-    const double error = (end_state(dt) - reference).norm();
-    if (previous > 0.0) {
-      EXPECT_GT(previous / error, 3.4) << "dt = " << dt;
-      EXPECT_LT(previous / error, 4.6) << "dt = " << dt;
+  for (const bool damped : {false, true}) {
+    ForwardCase c = with_pulse(PulseShape::DecayingSine, 100.0, 0.05);
+    if (damped) c.newton = numerics::generalized_alpha(0.8, c.newton);
+    c.stop_rule = StopRule::EndTime;
+    c.end_time_s = 0.1;
+    const auto end_state = [&](double dt) {
+      c.dt_s = dt;
+      const ForwardRun run = run_forward(c);
+      EXPECT_TRUE(run.ok()) << run.message;
+      const auto& last = run.table.rows.back();
+      EXPECT_NEAR(last[0], 0.1, 1e-12);
+      return Eigen::Vector3d(last[2], last[3], last[1] * M_PI / 180.0);
+    };
+    const Eigen::Vector3d reference = end_state(1.25e-5);
+    double previous = 0.0;
+    for (double dt : {8e-4, 4e-4, 2e-4, 1e-4}) {
+      const double error = (end_state(dt) - reference).norm();
+      if (previous > 0.0) {
+        EXPECT_GT(previous / error, 3.4) << "dt = " << dt << " damped " << damped;
+        EXPECT_LT(previous / error, 4.6) << "dt = " << dt << " damped " << damped;
+      }
+      previous = error;
     }
-    previous = error;
   }
 }
 
@@ -332,6 +336,39 @@ TEST(ForwardSeparation, HuntCrossleyRestitutionFollowsTheImpactSpeed) {
               0.1 * 0.4 * first.approach_speed_m_per_s);
   EXPECT_NEAR(first.rebound_speed_m_per_s, first.restitution * first.approach_speed_m_per_s, 1e-12);
   EXPECT_TRUE(run.impacts.back().captured);
+}
+
+TEST(ForwardSeparation, GeneralizedAlphaDampsTheContactForceOscillationAfterRecontact) {
+  // After the re-contact the trapezoidal rule's contact force carries a period-two-steps
+  // oscillation that grows with the load (about 1 % of N at the turning point); generalized-alpha
+  // (rho_inf = 0.8) damps it and leaves the motion alone.
+  const auto run_with = [](const numerics::NewmarkOptions* damped) {
+    ForwardCase c = separating(0.0);
+    if (damped) c.newton = *damped;
+    const ForwardRun run = run_forward(c);
+    EXPECT_EQ(run.summary.stop, ForwardStop::TurningPoint) << run.message;
+    return run;
+  };
+  // Third difference of N over the last 50 rows, relative to N (smooth part ~ dt^3).
+  const auto oscillation = [](const ForwardRun& run) {
+    const auto n = run.table.column("contact_N");
+    double worst = 0.0;
+    for (std::size_t k = n.size() - 50; k < n.size(); ++k)
+      worst = std::max(worst, std::abs(n[k] - 3.0 * n[k - 1] + 3.0 * n[k - 2] - n[k - 3]) / n[k]);
+    return worst;
+  };
+  const ForwardRun trapezoidal = run_with(nullptr);
+  const numerics::NewmarkOptions options = numerics::generalized_alpha(0.8, bundled().newton);
+  const ForwardRun damped = run_with(&options);
+  EXPECT_GT(oscillation(trapezoidal), 1e-2);
+  EXPECT_LT(oscillation(damped), 1e-5);
+  EXPECT_NEAR(damped.summary.turning_time_s, trapezoidal.summary.turning_time_s, 2e-4);
+  EXPECT_NEAR(damped.summary.min_flexion_deg, trapezoidal.summary.min_flexion_deg, 1e-3);
+  // Numerical damping takes little energy at the motion's frequencies.
+  const auto internal = damped.table.column("energy_internal_J"),
+             lost = damped.table.column("energy_lost_J"),
+             work = damped.table.column("work_external_J");
+  EXPECT_LT(std::abs(internal.back() + lost.back() - work.back()), 1e-5 * work.back());
 }
 
 TEST(ForwardSolver, NonConvergenceStopsWithTimeAndStateAndNoUnconvergedRow) {
