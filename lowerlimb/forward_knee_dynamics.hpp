@@ -79,11 +79,13 @@ struct KneeContactSystem {
       sum_fy += force.y();
       sum_moment += arm_x * force.y() - arm_y * force.x();
     }
-    const Eigen::Matrix<T, 2, 1> applied = pulse->force_from_direction(t, c, s);
+    const double shape = pulse->shape_at(t);  // once: force and moment share it
+    const double push = pulse->amplitude_N * shape;
+    const Eigen::Matrix<T, 2, 1> applied(-push * c, -push * s);  // LoadPulse::force
 
     r[0] = model->tibia_mass_kg * qdd[0] - applied.x() - contact_x - sum_fx;
     r[1] = model->tibia_mass_kg * qdd[1] - applied.y() - contact_y - sum_fy;
-    r[2] = model->tibia_inertia_kgm2 * qdd[2] - pulse->moment(t) -
+    r[2] = model->tibia_inertia_kgm2 * qdd[2] - pulse->moment_Nm * shape -
            (arm_cx * contact_y - arm_cy * contact_x) - sum_moment;
     r[3] = x0 + arm_cx - xc + gap * p * inv_norm;
     r[4] = y0 + arm_cy - f1 - gap * inv_norm;

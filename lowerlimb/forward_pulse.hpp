@@ -35,13 +35,6 @@ struct LoadPulse {
     const double p = amplitude_N * shape_at(t);
     return Eigen::Matrix<T, 2, 1>(-p * cos(alpha), -p * sin(alpha));
   }
-  // The same from the tibia's direction cosines (c, s) = (cos alpha, sin alpha) when the caller
-  // has them (the residual evaluates them once).
-  template <class T>
-  Eigen::Matrix<T, 2, 1> force_from_direction(double t, const T& c, const T& s) const {
-    const double p = amplitude_N * shape_at(t);
-    return Eigen::Matrix<T, 2, 1>(-p * c, -p * s);
-  }
   double moment(double t) const { return moment_Nm * shape_at(t); }
 };
 

@@ -330,6 +330,7 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
 
   summary.stop = ForwardStop::EndTime;
   numerics::NewmarkJacobianCache<3, 3> contact_cache, flight_cache;  // one Newton matrix each
+  Eigen::Vector2d force_before = pulse.force(state.t, state.q[2]);
   long grid = 0;            // index of the last grid time reached
   int events_in_a_row = 0;  // events without the time advancing (chatter guard)
   while (grid < max_steps) {
@@ -378,10 +379,11 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
       summary.turning_time_s = state.t;
       break;
     }
-    const Eigen::Vector2d force_before = pulse.force(state.t, state.q[2]);
+    // The force at the step's start is the last step's end force (one sincos a step).
     const Eigen::Vector2d force_after = pulse.force(next.t, next.q[2]);
     work += 0.5 * (force_before + force_after).dot(next.q.head<2>() - state.q.head<2>()) +
             0.5 * (pulse.moment(state.t) + pulse.moment(next.t)) * (next.q[2] - state.q[2]);
+    force_before = force_after;
     total_iterations += report.iterations;
     total_jacobians += report.jacobians;
     if (next.t > state.t) {

@@ -129,8 +129,9 @@ struct NewmarkJacobianCache {
   using Vector = Eigen::Matrix<double, N + M, 1>;
   bool valid = false;
   double dt = 0.0;  // step length it was formed for (the inertia columns scale with 1/dt^2)
-  Eigen::PartialPivLU<Matrix> lu;
-  Vector row_scale = Vector::Ones(), column_scale = Vector::Ones();
+  // (dR/du)^-1 = C (R J C)^-1 R from the equilibrated factorisation: a correction is then one
+  // matrix-vector product (the reused matrix is only a chord approximation anyway).
+  Matrix inverse = Matrix::Zero();
   Matrix magnitude = Matrix::Zero();  // |dR/du| before equilibration (rounding floors)
 };
 
@@ -286,9 +287,7 @@ StepStatus newton_step(const System& system, const NewmarkOptions& options,
   };
   if (cache && cache->valid && std::abs(dt - cache->dt) <= 1e-9 * cache->dt) {
     // Chord corrections with the kept matrix; Newton below takes over when they stall.
-    const auto reused_correction = [&]() -> Vector {
-      return -(cache->lu.solve(r.cwiseProduct(cache->row_scale))).cwiseProduct(cache->column_scale);
-    };
+    const auto reused_correction = [&]() -> Vector { return -(cache->inverse * r); };
     double previous_size = std::numeric_limits<double>::infinity();
     bool small_increment = false;
     for (int chord = 0; chord < kMaxReusedCorrections && iterations < options.max_iterations;
@@ -348,9 +347,7 @@ StepStatus newton_step(const System& system, const NewmarkOptions& options,
     if (cache) {
       cache->valid = true;
       cache->dt = dt;
-      cache->lu = lu;
-      cache->row_scale = row_scale;
-      cache->column_scale = column_scale;
+      cache->inverse = column_scale.asDiagonal() * lu.inverse() * row_scale.asDiagonal();
     }
     const auto correction = [&]() -> Vector {
       return -(lu.solve(r.cwiseProduct(row_scale))).cwiseProduct(column_scale);
