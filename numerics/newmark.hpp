@@ -99,10 +99,11 @@ const char* describe(StepStatus status);
 inline constexpr double kSingularPivotRatio = 1e-13;
 inline constexpr double kRoundingFloor = 64.0;  // machine epsilons, see above
 inline constexpr int kMaxChordSteps = 4;
-inline constexpr int kMaxReusedCorrections = 6;  // with a kept Newton matrix, before Newton
+inline constexpr double kPolishedFloor = 1.0 / 32.0;  // of the rounding floor: 2 epsilons
+inline constexpr int kMaxReusedCorrections = 6;       // with a kept Newton matrix, before Newton
 // A reused-matrix correction must shrink the residual this much, else the matrix is refreshed
-// (a looser bound keeps old matrices longer and needs more corrections: the cost is about equal
-// from 0.003 to 0.03, and higher at 0.25).
+// (a looser bound keeps old matrices longer and needs more corrections; on the knee model the
+// work is about equal for 0.01 and 0.03, 6 % more at 0.1 and 16 % more at 0.003).
 inline constexpr double kReuseContraction = 0.01;
 
 template <int N, int M>
@@ -268,7 +269,8 @@ StepStatus newton_step(const System& system, const NewmarkOptions& options,
   // Chord corrections with one factorisation while they halve the residual (so that constraint
   // rows end at rounding rather than at the tolerance); keeps the better point when they stall.
   const auto polish = [&](const auto& correct, double size) {
-    for (int chord = 0; chord < kMaxChordSteps; ++chord) {
+    // Below a few epsilons of the row's terms a chord cannot halve the residual any more.
+    for (int chord = 0; chord < kMaxChordSteps && size > kPolishedFloor; ++chord) {
       const Vector before = u, r_before = r;
       u += correct();
       newmark_residual(system, ops, t, u, r, nullptr);

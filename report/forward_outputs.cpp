@@ -24,6 +24,12 @@ std::string summary_yaml(const ForwardCase& c, const ForwardRun& run) {
                                  : "bilateral")
       << "\n";
   out << "dt_s: " << num(c.dt_s) << "\n";
+  out << "integrator: "
+      << (c.integrator == Integrator::GeneralizedAlpha
+              ? "{name: generalized_alpha, rho_infinity: " + num(c.rho_infinity) + "}"
+          : c.integrator == Integrator::Hht ? "{name: hht, hht_alpha: " + num(c.hht_alpha) + "}"
+                                            : std::string("{name: newmark}"))
+      << "\n";
   out << "hyperextension_limit_deg: "
       << (std::isnan(c.hyperextension_limit_deg) ? std::string("null")
                                                  : num(c.hyperextension_limit_deg))
