@@ -50,6 +50,9 @@ struct ForwardCase {
   // Optional (NaN = none): stop once the flexion angle falls below -limit (hyperextension). The
   // report allowed "up to 6 deg of hyperextension ... for illustrative purposes" (p. 118).
   double hyperextension_limit_deg = std::numeric_limits<double>::quiet_NaN();
+  // Programmatic only (no YAML key): also fill ForwardRun::ligament_lengths, a second table per
+  // step that no output file uses (off: one allocation a step less).
+  bool record_ligament_lengths = false;
 };
 
 // Reads a case YAML; every missing or malformed field is an InputError naming the file, the line

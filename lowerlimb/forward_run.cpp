@@ -288,7 +288,7 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
   const long max_steps = std::lround(forward_case.end_time_s / dt);
   const std::size_t expected_rows = static_cast<std::size_t>(std::min<long>(max_steps, 200000)) + 1;
   run.table.rows.reserve(expected_rows);
-  run.ligament_lengths.rows.reserve(expected_rows);
+  if (forward_case.record_ligament_lengths) run.ligament_lengths.rows.reserve(expected_rows);
 
   ForwardSummary& summary = run.summary;
   summary.start_flexion_deg = start.flexion_deg();
@@ -313,8 +313,9 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
       run.table.rows.back().push_back(separated ? s.lambda[2] : 0.0);
       run.table.rows.back().push_back(lost);
     }
-    run.ligament_lengths.rows.push_back(
-        {s.t, o.length[kMC], o.length[kLC], o.length[kAC], o.length[kPC]});
+    if (forward_case.record_ligament_lengths)
+      run.ligament_lengths.rows.push_back(
+          {s.t, o.length[kMC], o.length[kLC], o.length[kAC], o.length[kPC]});
     summary.end_time_s = s.t;
     summary.min_flexion_deg = std::min(summary.min_flexion_deg, flexion);
     for (int j = 0; j < kLigamentCount; ++j)

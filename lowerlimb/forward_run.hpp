@@ -63,7 +63,9 @@ struct ForwardSummary {
 
 struct ForwardRun {
   NumericTable table;  // forward.csv columns (forward_columns()), first row = start pose at t = 0
-  NumericTable ligament_lengths;  // t_s, len_MC_m, len_LC_m, len_AC_m, len_PC_m
+  // t_s, len_MC_m, len_LC_m, len_AC_m, len_PC_m per row of `table`; only with
+  // ForwardCase::record_ligament_lengths (else the columns and no rows).
+  NumericTable ligament_lengths;
   ForwardSummary summary;
   std::string message;  // why the run stopped early (ContactWouldPull / SolverFailure), with state
   std::vector<ImpactRecord> impacts;  // contact: separating, in time order

@@ -128,8 +128,10 @@ TEST(ForwardBehaviour, LigamentLengtheningSettlesTheLabels) {
     for (double amplitude : {60.0, 180.0}) {
       ForwardCase c = with_pulse(shape, amplitude, 0.10);
       c.hyperextension_limit_deg = 6.0;
+      c.record_ligament_lengths = true;
       const ForwardRun run = run_forward(c);
       ASSERT_TRUE(run.ok()) << run.message;
+      ASSERT_EQ(run.ligament_lengths.rows.size(), run.table.rows.size());
       const auto& start = run.ligament_lengths.rows.front();
       const auto& turn = run.ligament_lengths.rows.back();
       EXPECT_GT(turn[1 + kMC], start[1 + kMC]);
