@@ -360,9 +360,11 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
     if (forward_case.unilateral_contact && next.lambda[2] < 0.0) {
       if (!separating) {
         summary.stop = ForwardStop::ContactWouldPull;
-        run.message = "forward: the contact would have to pull (unilateral contact): " +
-                      describe_state(next) + "; last admissible state: " + describe_state(state) +
-                      "; the report's model is bilateral (contact: bilateral)";
+        run.message =
+            "forward: the contact would have to pull (unilateral contact): " +
+            describe_state(next) + "; last admissible state: " + describe_state(state) +
+            "; the report's model is bilateral (contact: bilateral); contact: separating lets the "
+            "tibia fly free and re-contact";
         break;
       }
       // Lift-off (N = 0) or impact (g = 0) inside this step: shorten the step to it.
