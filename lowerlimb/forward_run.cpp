@@ -389,14 +389,13 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
     force_before = force_after;
     total_iterations += report.iterations;
     total_jacobians += report.jacobians;
-    if (next.t > state.t) {
+    const bool advanced = next.t > state.t;  // an event at the step's start adds no row
+    if (advanced) {
       ++summary.steps;
       events_in_a_row = 0;
     }
-
     if (report.halvings > 0) ++summary.halved_steps;
     if (separated) summary.flight_time_s += next.t - state.t;
-    const bool advanced = next.t > state.t;  // an event at the step's start adds no row
     state = next;
     if (advanced) record(state, report.iterations);
     if (!event) grid = target_index;
