@@ -373,6 +373,33 @@ TEST(ForwardSeparation, GeneralizedAlphaDampsTheContactForceOscillationAfterReco
   EXPECT_LT(std::abs(internal.back() + lost.back() - work.back()), 1e-5 * work.back());
 }
 
+TEST(ForwardSeparation, TheWholeSweepRunsWithSeparationAndRebounds) {
+  // Every pulse of the report separates and re-contacts without a solver failure or chatter,
+  // plastic and with rebounds (coarse dt: the events' bookkeeping is under test).
+  ForwardCase bilateral_case = bundled();
+  bilateral_case.dt_s = 4e-4;
+  const ForwardSweep bilateral = run_sweep(bilateral_case, 2, nullptr);
+  for (double restitution : {0.0, 0.5}) {
+    ForwardCase c = separating(restitution);
+    c.dt_s = 4e-4;
+    const ForwardSweep sweep = run_sweep(c, 2, nullptr);
+    for (std::size_t i = 0; i < sweep.entries.size(); ++i) {
+      const SweepEntry& e = sweep.entries[i];
+      EXPECT_TRUE(e.summary.stop == ForwardStop::TurningPoint ||
+                  e.summary.stop == ForwardStop::Hyperextension)
+          << pulse_shape_name(e.shape) << " " << e.amplitude_N << " N " << e.duration_s
+          << " s: " << e.message;
+      EXPECT_GE(e.summary.min_contact_N, 0.0);
+      // It separates where the bilateral contact would pull.
+      EXPECT_EQ(e.summary.lift_offs > 0, bilateral.entries[i].summary.min_contact_N < 0.0) << i;
+      // The balance is as good as the bilateral run's at this dt (the integrator's O(dt^2)
+      // error, 16 times the report's dt's): separating adds no error of its own.
+      EXPECT_LT(e.summary.max_drift_pct, 1.01 * bilateral.entries[i].summary.max_drift_pct + 1e-4)
+          << i;
+    }
+  }
+}
+
 TEST(ForwardSolver, NonConvergenceStopsWithTimeAndStateAndNoUnconvergedRow) {
   ForwardCase c = bundled();
   c.newton.max_iterations = 1;
