@@ -39,8 +39,9 @@
 // residual, an inconsistent start or a kink in the load) must die out.
 //
 // Convergence (Engin & Moeinzadeh 1982 accept a step when every increment is <= 0.01 % of the
-// variable): |du_i| <= increment_tolerance * max(|u_i|, unknown_scale_i) for every i; then one
-// chord correction with the same factorisation, and the residual at the accepted point must be
+// variable): |du_i| <= increment_tolerance * max(|u_i|, unknown_scale_i) for every i; then chord
+// corrections with the same factorisation while they halve the residual (none below
+// kPolishedFloor of the floor), and the residual at the accepted point must be
 // |R_i| <= max(residual_tolerance * residual_scale_i, floor_i). floor_i is the rounding floor of
 // row i, kRoundingFloor machine epsilons of the size of its terms (sum_j |dR_i/du_j|
 // max(|u_j|, scale_j)); a residual at its floor everywhere is accepted at once (nothing is left to
@@ -53,12 +54,14 @@
 // below kSingularPivotRatio counts as singular.
 //
 // Reusing the Newton matrix (optional: pass a NewmarkJacobianCache to newmark_step): the
-// factorisation of the last Newton iteration is kept, and a later step of the same length first
-// tries chord corrections with it (a plain residual and a back-substitution each, no Jacobian).
+// last Newton matrix is kept (as its inverse), and a later step of the same length first tries
+// chord corrections with it (a plain residual and a matrix-vector product each, no Jacobian).
 // The step is accepted by the same tests as Newton's, and only when every row's residual reaches
-// its rounding floor or the tolerances with a small last increment; when a correction does not
-// shrink the residual by kReuseContraction, Newton with a fresh Jacobian takes over from there
-// (and refreshes the cache). The converged point is the same to rounding; only the work differs.
+// its rounding floor or the tolerances with a small last increment, then polished the same way;
+// when a correction does not shrink the residual by kReuseContraction, Newton with a fresh
+// Jacobian takes over from there (and refreshes the cache). The converged point agrees with
+// Newton's to rounding-level differences (ten digits on the pendulum test); only the work
+// differs.
 //
 // Failure handling: when Newton does not converge (iteration limit, singular matrix, non-finite
 // numbers) the step is retried as two half steps, recursively up to max_halvings levels. If that
