@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "common/error.hpp"
 #include "common/output.hpp"
@@ -51,11 +52,24 @@ ForwardCase read_forward_case(const std::string& path) {
   out.model.tibia_mass_kg = model.positive("tibia_mass_kg");
   out.model.tibia_inertia_kgm2 = model.positive("tibia_inertia_kgm2");
   const YamlNode ligaments = map_child(model, "ligaments");
+  // Optional: the cruciates' stiffness from Table 8 by one of the two labellings (see
+  // CruciateStiffness); the AC and PC entries then carry no stiffness of their own.
+  std::optional<CruciateStiffness> cruciates;
+  if (model.optional("cruciate_stiffness"))
+    cruciates = model.choice<CruciateStiffness>(
+        "cruciate_stiffness", {{"table10_labels", CruciateStiffness::Table10Labels},
+                               {"listing_labels", CruciateStiffness::ListingLabels}});
   for (int j = 0; j < kLigamentCount; ++j) {
     const YamlNode spring = map_child(ligaments, kLigamentNames[j]);
     LigamentSpring& s = out.model.ligaments[j];
     s.tibia_insertion = read_point(spring.child("tibia"));
     s.femur_origin = read_point(spring.child("femur"));
+    if ((j == kAC || j == kPC) && cruciates) {
+      if (const auto given = spring.optional("stiffness_N_per_m2"))
+        given->fail("given twice: model.cruciate_stiffness already sets it (remove one)");
+      s.stiffness_N_per_m2 = cruciate_stiffness(*cruciates, static_cast<Ligament>(j));
+      continue;
+    }
     s.stiffness_N_per_m2 = spring.non_negative("stiffness_N_per_m2");
   }
 
@@ -70,8 +84,27 @@ ForwardCase read_forward_case(const std::string& path) {
   out.pulse.duration_s = load.positive("duration_s");
   out.pulse.moment_Nm = load.number_or("moment_Nm", 0.0);
 
-  out.unilateral_contact =
-      root.choice<bool>("contact", {{"bilateral", false}, {"unilateral", true}});
+  enum class Contact { Bilateral, Unilateral, Separating };
+  const Contact contact = root.choice<Contact>("contact", {{"bilateral", Contact::Bilateral},
+                                                           {"unilateral", Contact::Unilateral},
+                                                           {"separating", Contact::Separating}});
+  out.unilateral_contact = contact != Contact::Bilateral;
+  out.separation = contact == Contact::Separating;
+  if (const auto impact = root.optional("impact")) {  // optional; read whatever the contact mode
+    if (!impact->is_map()) impact->fail("expected a mapping");
+    ImpactModel& law = out.impact;
+    if (impact->optional("law"))
+      law.law = impact->choice<ImpactLaw>("law", {{"restitution", ImpactLaw::Restitution},
+                                                  {"hunt_crossley", ImpactLaw::HuntCrossley}});
+    if (const auto e = impact->optional("restitution")) {
+      law.restitution = e->number();
+      if (!(law.restitution >= 0.0 && law.restitution <= 1.0)) e->fail("must be in [0, 1]");
+    }
+    if (const auto alpha = impact->optional("hunt_crossley_alpha_s_per_m"))
+      law.hunt_crossley_alpha_s_per_m = alpha->non_negative();
+    if (const auto capture = impact->optional("capture_speed_m_per_s"))
+      law.capture_speed_m_per_s = capture->positive();
+  }
 
   const YamlNode solver = map_child(root, "solver");
   out.dt_s = solver.positive("dt_s");
@@ -86,6 +119,31 @@ ForwardCase read_forward_case(const std::string& path) {
     const long halvings = h->integer();
     if (halvings < 0 || halvings > 30) h->fail("must be in 0..30");
     out.newton.max_halvings = static_cast<int>(halvings);
+  }
+
+  // Integrator (numerics/newmark.hpp): newmark (the report's trapezoidal rule, default),
+  // generalized_alpha (solver.rho_infinity) or hht (solver.hht_alpha), with the same tolerances.
+  // Either parameter may stand beside another integrator (the bundled case keeps rho_infinity).
+  if (const auto rho = solver.optional("rho_infinity")) {
+    out.rho_infinity = rho->number();
+    if (!(out.rho_infinity >= 0.0 && out.rho_infinity <= 1.0)) rho->fail("must be in [0, 1]");
+  }
+  if (const auto alpha = solver.optional("hht_alpha")) {
+    out.hht_alpha = alpha->number();
+    if (!(out.hht_alpha >= 0.0 && out.hht_alpha <= 1.0 / 3.0)) alpha->fail("must be in [0, 1/3]");
+  }
+  if (solver.optional("integrator")) {
+    out.integrator = solver.choice<Integrator>("integrator",
+                                               {{"newmark", Integrator::Newmark},
+                                                {"generalized_alpha", Integrator::GeneralizedAlpha},
+                                                {"hht", Integrator::Hht}});
+    if (out.integrator == Integrator::GeneralizedAlpha) {
+      solver.child("rho_infinity");  // required: "missing" names it
+      out.newton = numerics::generalized_alpha(out.rho_infinity, out.newton);
+    } else if (out.integrator == Integrator::Hht) {
+      solver.child("hht_alpha");
+      out.newton = numerics::hht_alpha(out.hht_alpha, out.newton);
+    }
   }
 
   const YamlNode stop = map_child(root, "stop");
@@ -113,6 +171,12 @@ void validate(const ForwardCase& c) {
                            format_number(c.pulse.duration_s) + " s)");
   if (!(c.end_time_s > 0.0) || !std::isfinite(c.end_time_s))
     bad("stop.end_time_s", "must be a finite time > 0");
+  if (c.separation && !c.unilateral_contact) bad("contact", "separation needs unilateral contact");
+  if (!(c.impact.restitution >= 0.0 && c.impact.restitution <= 1.0))
+    bad("impact.restitution", "must be in [0, 1]");
+  if (!(c.impact.hunt_crossley_alpha_s_per_m >= 0.0))
+    bad("impact.hunt_crossley_alpha_s_per_m", "must be >= 0");
+  if (!(c.impact.capture_speed_m_per_s > 0.0)) bad("impact.capture_speed_m_per_s", "must be > 0");
   if (c.end_time_s / c.dt_s > 5e7) bad("solver.dt_s", "more than 5e7 steps to stop.end_time_s");
   if (!(c.pulse.duration_s > 0.0)) bad("load.duration_s", "must be > 0");
   if (!(c.newton.increment_tolerance > 0.0)) bad("solver.tolerance", "must be > 0");

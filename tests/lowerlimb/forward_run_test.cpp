@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "lowerlimb/forward_run.hpp"
+#include "numerics/newmark.hpp"
 
 namespace jointload::lowerlimb {
 namespace {
@@ -74,7 +75,7 @@ TEST(ForwardRun, InternalEnergyEqualsExternalWorkAtEveryStep) {
       if (row[external] <= 0.0) continue;
       worst = std::max(worst, std::abs(row[internal] - row[external]) / row[external]);
     }
-    EXPECT_LT(worst, 0.005) << pulse_shape_name(shape);
+    EXPECT_LT(worst, 1e-4) << pulse_shape_name(shape);  // under 0.01 %
     EXPECT_NEAR(run.summary.max_drift_pct, 100.0 * worst, 1e-12);
     EXPECT_GT(run.table.rows.back()[external], 0.5);  // a real amount of work was done
   }
@@ -82,26 +83,29 @@ TEST(ForwardRun, InternalEnergyEqualsExternalWorkAtEveryStep) {
 
 TEST(ForwardRun, HalvingTheStepIsSecondOrder) {
   // The sine pulse is continuous (the rectangle's edges are resolved to the grid: first order).
-  ForwardCase c = with_pulse(PulseShape::DecayingSine, 100.0, 0.05);
-  c.stop_rule = StopRule::EndTime;
-  c.end_time_s = 0.1;
-  const auto end_state = [&](double dt) {
-    c.dt_s = dt;
-    const ForwardRun run = run_forward(c);
-    EXPECT_TRUE(run.ok()) << run.message;
-    const auto& last = run.table.rows.back();
-    EXPECT_NEAR(last[0], 0.1, 1e-12);
-    return Eigen::Vector3d(last[2], last[3], last[1] * M_PI / 180.0);
-  };
-  const Eigen::Vector3d reference = end_state(1.25e-5);
-  double previous = 0.0;
-  for (double dt : {8e-4, 4e-4, 2e-4, 1e-4}) {
-    const double error = (end_state(dt) - reference).norm();
-    if (previous > 0.0) {
-      EXPECT_GT(previous / error, 3.4) << "dt = " << dt;
-      EXPECT_LT(previous / error, 4.6) << "dt = " << dt;
+  for (const bool damped : {false, true}) {
+    ForwardCase c = with_pulse(PulseShape::DecayingSine, 100.0, 0.05);
+    if (damped) c.newton = numerics::generalized_alpha(0.8, c.newton);
+    c.stop_rule = StopRule::EndTime;
+    c.end_time_s = 0.1;
+    const auto end_state = [&](double dt) {
+      c.dt_s = dt;
+      const ForwardRun run = run_forward(c);
+      EXPECT_TRUE(run.ok()) << run.message;
+      const auto& last = run.table.rows.back();
+      EXPECT_NEAR(last[0], 0.1, 1e-12);
+      return Eigen::Vector3d(last[2], last[3], last[1] * M_PI / 180.0);
+    };
+    const Eigen::Vector3d reference = end_state(1.25e-5);
+    double previous = 0.0;
+    for (double dt : {8e-4, 4e-4, 2e-4, 1e-4}) {
+      const double error = (end_state(dt) - reference).norm();
+      if (previous > 0.0) {
+        EXPECT_GT(previous / error, 3.4) << "dt = " << dt << " damped " << damped;
+        EXPECT_LT(previous / error, 4.6) << "dt = " << dt << " damped " << damped;
+      }
+      previous = error;
     }
-    previous = error;
   }
 }
 
@@ -124,8 +128,10 @@ TEST(ForwardBehaviour, LigamentLengtheningSettlesTheLabels) {
     for (double amplitude : {60.0, 180.0}) {
       ForwardCase c = with_pulse(shape, amplitude, 0.10);
       c.hyperextension_limit_deg = 6.0;
+      c.record_ligament_lengths = true;
       const ForwardRun run = run_forward(c);
       ASSERT_TRUE(run.ok()) << run.message;
+      ASSERT_EQ(run.ligament_lengths.rows.size(), run.table.rows.size());
       const auto& start = run.ligament_lengths.rows.front();
       const auto& turn = run.ligament_lengths.rows.back();
       EXPECT_GT(turn[1 + kMC], start[1 + kMC]);
@@ -226,6 +232,174 @@ TEST(ForwardContact, UnilateralContactThatWouldPullStopsWithTimeAndState) {
   for (double n : run.table.column("contact_N")) EXPECT_GE(n, 0.0);  // never a pulling row
 }
 
+ForwardCase separating(double restitution) {
+  ForwardCase c = bundled();
+  c.unilateral_contact = c.separation = true;
+  c.impact.law = ImpactLaw::Restitution;
+  c.impact.restitution = restitution;
+  return c;
+}
+
+// Every row balances (internal + lost = external work to 0.01 %), the contact never pulls, the
+// bodies never overlap, and each impact takes exactly the law's (1 - e^2) m_eff v^2 / 2.
+void expect_separation_accounted(const ForwardRun& run, double restitution) {
+  const auto t = run.table.column("t_s"), n = run.table.column("contact_N"),
+             gap = run.table.column("gap_m"), lost = run.table.column("energy_lost_J"),
+             internal = run.table.column("energy_internal_J"),
+             work = run.table.column("work_external_J");
+  ASSERT_EQ(n.size(), t.size());
+  std::size_t impact = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_GE(n[k], 0.0) << t[k];
+    EXPECT_GE(gap[k], -1e-12) << t[k];
+    EXPECT_TRUE(n[k] == 0.0 || gap[k] == 0.0) << t[k];
+    if (work[k] > 0.0) {
+      EXPECT_LT(std::abs(internal[k] + lost[k] - work[k]), 1e-4 * work[k]) << t[k];
+    }
+    if (k == 0) continue;
+    EXPECT_GT(t[k], t[k - 1]);
+    // Energy leaves only at an impact: between rows, by the impacts that lie between them.
+    double taken = 0.0;
+    while (impact < run.impacts.size() && run.impacts[impact].t_s < t[k]) {
+      taken += run.impacts[impact].energy_lost_J;
+      ++impact;
+    }
+    EXPECT_NEAR(lost[k] - lost[k - 1], taken, 1e-15) << t[k];
+  }
+  double total = 0.0;
+  for (const ImpactRecord& i : run.impacts) {
+    const double v = i.approach_speed_m_per_s;
+    EXPECT_GT(v, 0.0);
+    const double e = v >= 1e-3 ? restitution : 0.0;  // the capture speed
+    EXPECT_EQ(i.restitution, e);
+    // Tolerances: rounding of G qd (|qd| < 10) and of a difference of kinetic energies (< 1 J).
+    EXPECT_NEAR(i.rebound_speed_m_per_s, e * v, 1e-12 * v + 1e-15);
+    EXPECT_NEAR(i.energy_lost_J, 0.5 * (1.0 - e * e) * i.effective_mass_kg * v * v,
+                1e-9 * i.energy_lost_J + 1e-15);
+    EXPECT_GT(i.effective_mass_kg, 0.0);
+    EXPECT_LE(i.effective_mass_kg, 3.1479);  // at most the tibia's mass
+    total += i.energy_lost_J;
+  }
+  EXPECT_DOUBLE_EQ(run.summary.energy_lost_J, total);
+}
+
+TEST(ForwardSeparation, TibiaLiftsOffFliesAndRecontactsPlastically) {
+  // The default pulse: with every spring slack at the start the contact would pull (the bilateral
+  // run's N dips below 0); separating, the tibia flies until the springs bring it back.
+  const ForwardRun run = run_forward(separating(0.0));
+  ASSERT_TRUE(run.ok()) << run.message;
+  EXPECT_EQ(run.summary.stop, ForwardStop::TurningPoint);
+  EXPECT_GE(run.summary.lift_offs, 1);
+  EXPECT_GE(run.summary.impacts, 1);
+  EXPECT_GT(run.summary.max_gap_m, 1e-6);
+  EXPECT_GT(run.summary.flight_time_s, 0.01);
+  EXPECT_GT(run.summary.energy_lost_J, 0.0);
+  EXPECT_EQ(run.summary.min_contact_N, 0.0);
+  ASSERT_FALSE(run.impacts.empty());
+  EXPECT_TRUE(run.impacts.back().captured);  // plastic: the contact closes again...
+  const auto t = run.table.column("t_s"), n = run.table.column("contact_N");
+  bool loaded_after = false;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    loaded_after = loaded_after || (t[k] > run.impacts.back().t_s && n[k] > 100.0);
+  EXPECT_TRUE(loaded_after);  // ...and carries the load to the turning point
+  expect_separation_accounted(run, 0.0);
+  // The bilateral run never separates and has no extra columns.
+  const ForwardRun bilateral = run_forward(bundled());
+  EXPECT_EQ(bilateral.table.columns, forward_columns());
+  EXPECT_EQ(bilateral.summary.impacts, 0);
+}
+
+TEST(ForwardSeparation, ElasticReboundsLoseTheLawsEnergyAndEndCaptured) {
+  const ForwardRun run = run_forward(separating(0.5));
+  ASSERT_TRUE(run.ok()) << run.message;
+  ASSERT_GE(run.summary.impacts, 2);  // at least one rebound, then capture
+  EXPECT_EQ(run.impacts.front().restitution, 0.5);
+  EXPECT_TRUE(run.impacts.back().captured);
+  expect_separation_accounted(run, 0.5);
+  // The rebound costs less than the plastic impact at the same first approach.
+  const ForwardRun plastic = run_forward(separating(0.0));
+  ASSERT_FALSE(plastic.impacts.empty());
+  EXPECT_NEAR(run.impacts.front().approach_speed_m_per_s,
+              plastic.impacts.front().approach_speed_m_per_s, 1e-12);
+  EXPECT_NEAR(run.impacts.front().energy_lost_J, 0.75 * plastic.impacts.front().energy_lost_J,
+              1e-12 * plastic.impacts.front().energy_lost_J);
+}
+
+TEST(ForwardSeparation, HuntCrossleyRestitutionFollowsTheImpactSpeed) {
+  ForwardCase c = separating(0.0);
+  c.impact.law = ImpactLaw::HuntCrossley;
+  c.impact.hunt_crossley_alpha_s_per_m = 0.4;  // e = 1 - alpha v for small alpha v
+  const ForwardRun run = run_forward(c);
+  ASSERT_TRUE(run.ok()) << run.message;
+  ASSERT_FALSE(run.impacts.empty());
+  const ImpactRecord& first = run.impacts.front();
+  ASSERT_GT(first.approach_speed_m_per_s, 1e-3);
+  EXPECT_NEAR(first.restitution, 1.0 - 0.4 * first.approach_speed_m_per_s,
+              0.1 * 0.4 * first.approach_speed_m_per_s);
+  EXPECT_NEAR(first.rebound_speed_m_per_s, first.restitution * first.approach_speed_m_per_s, 1e-12);
+  EXPECT_TRUE(run.impacts.back().captured);
+}
+
+TEST(ForwardSeparation, GeneralizedAlphaDampsTheContactForceOscillationAfterRecontact) {
+  // After the re-contact the trapezoidal rule's contact force carries a period-two-steps
+  // oscillation that grows with the load (about 1 % of N at the turning point); generalized-alpha
+  // (rho_inf = 0.8) damps it and leaves the motion alone.
+  const auto run_with = [](const numerics::NewmarkOptions* damped) {
+    ForwardCase c = separating(0.0);
+    if (damped) c.newton = *damped;
+    const ForwardRun run = run_forward(c);
+    EXPECT_EQ(run.summary.stop, ForwardStop::TurningPoint) << run.message;
+    return run;
+  };
+  // Third difference of N over the last 50 rows, relative to N (smooth part ~ dt^3).
+  const auto oscillation = [](const ForwardRun& run) {
+    const auto n = run.table.column("contact_N");
+    double worst = 0.0;
+    for (std::size_t k = n.size() - 50; k < n.size(); ++k)
+      worst = std::max(worst, std::abs(n[k] - 3.0 * n[k - 1] + 3.0 * n[k - 2] - n[k - 3]) / n[k]);
+    return worst;
+  };
+  const ForwardRun trapezoidal = run_with(nullptr);
+  const numerics::NewmarkOptions options = numerics::generalized_alpha(0.8, bundled().newton);
+  const ForwardRun damped = run_with(&options);
+  EXPECT_GT(oscillation(trapezoidal), 1e-2);
+  EXPECT_LT(oscillation(damped), 1e-5);
+  EXPECT_NEAR(damped.summary.turning_time_s, trapezoidal.summary.turning_time_s, 2e-4);
+  EXPECT_NEAR(damped.summary.min_flexion_deg, trapezoidal.summary.min_flexion_deg, 1e-3);
+  // Numerical damping takes little energy at the motion's frequencies.
+  const auto internal = damped.table.column("energy_internal_J"),
+             lost = damped.table.column("energy_lost_J"),
+             work = damped.table.column("work_external_J");
+  EXPECT_LT(std::abs(internal.back() + lost.back() - work.back()), 1e-5 * work.back());
+}
+
+TEST(ForwardSeparation, TheWholeSweepRunsWithSeparationAndRebounds) {
+  // Every pulse of the report separates and re-contacts without a solver failure or chatter,
+  // plastic and with rebounds (coarse dt: the events' bookkeeping is under test).
+  ForwardCase bilateral_case = bundled();
+  bilateral_case.dt_s = 4e-4;
+  const ForwardSweep bilateral = run_sweep(bilateral_case, 2, nullptr);
+  for (double restitution : {0.0, 0.5}) {
+    ForwardCase c = separating(restitution);
+    c.dt_s = 4e-4;
+    const ForwardSweep sweep = run_sweep(c, 2, nullptr);
+    for (std::size_t i = 0; i < sweep.entries.size(); ++i) {
+      const SweepEntry& e = sweep.entries[i];
+      EXPECT_TRUE(e.summary.stop == ForwardStop::TurningPoint ||
+                  e.summary.stop == ForwardStop::Hyperextension)
+          << pulse_shape_name(e.shape) << " " << e.amplitude_N << " N " << e.duration_s
+          << " s: " << e.message;
+      EXPECT_GE(e.summary.min_contact_N, 0.0);
+      // It separates where the bilateral contact would pull.
+      EXPECT_EQ(e.summary.lift_offs > 0, bilateral.entries[i].summary.min_contact_N < 0.0) << i;
+      // The balance is as good as the bilateral run's at this dt (the integrator's O(dt^2)
+      // error, 16 times the report's dt's): separating adds no error of its own.
+      EXPECT_LT(e.summary.max_drift_pct, 1.01 * bilateral.entries[i].summary.max_drift_pct + 1e-4)
+          << i;
+    }
+  }
+}
+
 TEST(ForwardSolver, NonConvergenceStopsWithTimeAndStateAndNoUnconvergedRow) {
   ForwardCase c = bundled();
   c.newton.max_iterations = 1;
@@ -239,16 +413,73 @@ TEST(ForwardSolver, NonConvergenceStopsWithTimeAndStateAndNoUnconvergedRow) {
   EXPECT_EQ(static_cast<int>(run.table.rows.size()), run.summary.steps + 1);
 }
 
+// The report's legible turning times of the decaying-sine pulses (Figs 49, 50, 52): 0.10 s
+// pulses of 60/100/180 N and 0.15 s pulses of 60/140/180 N.
+struct PublishedTurn {
+  double duration_s, amplitude_N, turning_time_s;
+};
+constexpr std::array<PublishedTurn, 6> kPublishedTurns = {{{0.10, 60.0, 0.433},
+                                                           {0.10, 100.0, 0.361},
+                                                           {0.10, 180.0, 0.278},
+                                                           {0.15, 60.0, 0.379},
+                                                           {0.15, 140.0, 0.271},
+                                                           {0.15, 180.0, 0.240}}};
+
+// Largest relative miss of the six (and each one's message on failure).
+double worst_turning_miss(CruciateStiffness assignment) {
+  double worst = 0.0;
+  for (const PublishedTurn& p : kPublishedTurns) {
+    ForwardCase c = with_pulse(PulseShape::DecayingSine, p.amplitude_N, p.duration_s);
+    c.model.ligaments[kAC].stiffness_N_per_m2 = cruciate_stiffness(assignment, kAC);
+    c.model.ligaments[kPC].stiffness_N_per_m2 = cruciate_stiffness(assignment, kPC);
+    const ForwardRun run = run_forward(c);
+    EXPECT_EQ(run.summary.stop, ForwardStop::TurningPoint) << run.message;
+    worst = std::max(worst, std::abs(run.summary.turning_time_s / p.turning_time_s - 1.0));
+  }
+  return worst;
+}
+
+TEST(ForwardSweepAgainstTheReport, SineTurningTimesWithinTwoPercent) {
+  // The default (Table 8's stiffness by Table 10's labels) reproduces all six within 2 % (about
+  // 0.9 % at worst); the listing's labelling misses the 60 N / 0.10 s one by 11 %.
+  EXPECT_LT(worst_turning_miss(CruciateStiffness::Table10Labels), 0.02);
+  EXPECT_GT(worst_turning_miss(CruciateStiffness::ListingLabels), 0.10);
+}
+
+TEST(ForwardSweepAgainstTheReport, DefaultCaseUsesTheReproducingAssignment) {
+  const ForwardCase c = bundled();
+  for (Ligament j : {kAC, kPC})
+    EXPECT_EQ(c.model.ligaments[j].stiffness_N_per_m2,
+              cruciate_stiffness(CruciateStiffness::Table10Labels, j));
+}
+
 TEST(ForwardStopRules, HyperextensionLimitReproducesTheReportsEndTimes) {
   // Fig. 52(a), rectangular pulses of 0.15 s: the motion ends at 0.144, 0.121 and 0.106 s for
   // 100, 140 and 180 N (the report let the knee hyperextend up to 6 deg, p. 118).
   const std::array<std::pair<double, double>, 3> published = {
       {{100.0, 0.144}, {140.0, 0.121}, {180.0, 0.106}}};
-  for (const auto& [amplitude, end] : published) {
-    const ForwardRun run = run_forward(with_pulse(PulseShape::Rectangular, amplitude, 0.15));
-    EXPECT_EQ(run.summary.stop, ForwardStop::Hyperextension);
-    EXPECT_NEAR(run.summary.end_time_s, end, 0.0015) << amplitude;
-  }
+  // Exact to the printed digits: the time the flexion crosses -6 deg (linear between the last two
+  // steps) rounds to the published value, under either cruciate stiffness assignment (they do
+  // not discriminate, digest).
+  for (CruciateStiffness assignment :
+       {CruciateStiffness::Table10Labels, CruciateStiffness::ListingLabels})
+    for (const auto& [amplitude, end] : published) {
+      ForwardCase c = with_pulse(PulseShape::Rectangular, amplitude, 0.15);
+      for (Ligament j : {kAC, kPC})
+        c.model.ligaments[j].stiffness_N_per_m2 = cruciate_stiffness(assignment, j);
+      const ForwardRun run = run_forward(c);
+      ASSERT_EQ(run.summary.stop, ForwardStop::Hyperextension);
+      const auto& rows = run.table.rows;
+      ASSERT_GE(rows.size(), 2u);
+      const auto& before = rows[rows.size() - 2];
+      const auto& last = rows.back();
+      ASSERT_GE(before[1], -6.0);
+      ASSERT_LT(last[1], -6.0);
+      const double crossing =
+          before[0] + (before[1] + 6.0) / (before[1] - last[1]) * (last[0] - before[0]);
+      EXPECT_NEAR(crossing, end, 0.0005) << amplitude;
+      EXPECT_EQ(std::round(crossing * 1000.0) / 1000.0, end) << amplitude;
+    }
 }
 
 TEST(ForwardStopRules, EndTimeAndHyperextensionLimit) {
