@@ -99,6 +99,17 @@ FittedKinematics FittedKinematics::from_registration(const RegistrationTable& ta
     k.fits_.push_back(fit_polynomial(table.flexion_deg, table.values(c), options, context));
     k.polynomials_[index(c)] = to_channel_polynomial(k.fits_.back().coefficients);
   }
+  if (table.contact_medial_ml_mm && table.contact_lateral_ml_mm) {
+    const std::pair<const char*, const std::vector<double>*> ml[2] = {
+        {"contact_medial_ml_mm", &*table.contact_medial_ml_mm},
+        {"contact_lateral_ml_mm", &*table.contact_lateral_ml_mm}};
+    for (std::size_t i = 0; i < 2; ++i)
+      k.contact_ml_[i] =
+          to_channel_polynomial(fit_polynomial(table.flexion_deg, *ml[i].second, options,
+                                               table.source + ": column '" + ml[i].first + "'")
+                                    .coefficients);
+    k.has_contact_ml_ = true;
+  }
   k.fitted_min_deg_ = table.flexion_deg.front();
   k.fitted_max_deg_ = table.flexion_deg.back();
   k.max_flexion_deg_ = max_flexion_deg > 0.0 ? max_flexion_deg : table.flexion_deg.back();
@@ -135,6 +146,13 @@ FittedKinematics FittedKinematics::from_fitted_yaml(const std::string& path,
     const YAML::Node node = channels[column_name(c)];
     if (!node.IsDefined()) in.fail(field, channels, "missing");
     k.polynomials_[index(c)] = in.polynomial(field, node);
+  }
+  const YAML::Node medial_ml = channels["contact_medial_ml_mm"];
+  const YAML::Node lateral_ml = channels["contact_lateral_ml_mm"];
+  if (medial_ml.IsDefined() && lateral_ml.IsDefined()) {
+    k.contact_ml_[0] = in.polynomial("channels.contact_medial_ml_mm", medial_ml);
+    k.contact_ml_[1] = in.polynomial("channels.contact_lateral_ml_mm", lateral_ml);
+    k.has_contact_ml_ = true;
   }
   const YAML::Node range = root["flexion_range_deg"];
   if (range.IsDefined()) {
@@ -211,6 +229,27 @@ void FittedKinematics::set_polynomial(Channel c, const std::vector<double>& coef
                      std::to_string(kMaxPolynomialDegree + 1) + " coefficients expected, got " +
                      std::to_string(coefficients.size()));
   polynomials_[index(c)] = to_channel_polynomial(coefficients);
+}
+
+void FittedKinematics::contact_ml(double t, double& medial_m, double& lateral_m) const {
+  const double x = flexion(t).value * kDegPerRad;
+  medial_m =
+      1e-3 *
+      evaluate_polynomial(contact_ml_[0].coefficients.data(), contact_ml_[0].degree, x).value;
+  lateral_m =
+      1e-3 *
+      evaluate_polynomial(contact_ml_[1].coefficients.data(), contact_ml_[1].degree, x).value;
+}
+
+void FittedKinematics::set_contact_ml(const std::vector<double>& medial_mm,
+                                      const std::vector<double>& lateral_mm) {
+  for (const std::vector<double>* c : {&medial_mm, &lateral_mm})
+    if (c->empty() || c->size() > kMaxPolynomialDegree + 1)
+      throw InputError("contact ML channels: between 1 and " +
+                       std::to_string(kMaxPolynomialDegree + 1) + " coefficients expected");
+  contact_ml_[0] = to_channel_polynomial(medial_mm);
+  contact_ml_[1] = to_channel_polynomial(lateral_mm);
+  has_contact_ml_ = true;
 }
 
 FittedKinematics::FittedKinematics() {

@@ -90,6 +90,20 @@ class FittedKinematics {
 
   // Full reports of the fits when built from a table (empty when read from YAML).
   const std::vector<PolynomialFit>& fits() const { return fits_; }
+
+  // Optional channels: the ML position of the medial and lateral contacts (the registration's
+  // contact_medial_ml_mm / contact_lateral_ml_mm, image-frame Tib 3 components like
+  // femur_pos_z_mm, 0 = plateau midpoint), fitted like the others when the table has both
+  // columns (or read from a fitted YAML's channels); one without the other is not used (the
+  // model then takes its parameters, and says so).
+  bool has_contact_ml() const { return has_contact_ml_; }
+  // Medial and lateral ML positions at time t [m, image frame, not mirrored].
+  void contact_ml(double t, double& medial_m, double& lateral_m) const;
+  const ChannelPolynomial& contact_ml_polynomial(int side) const {
+    return contact_ml_[static_cast<std::size_t>(side)];
+  }
+  // Replaces them (column units, c0 first); the sensitivity study perturbs them this way.
+  void set_contact_ml(const std::vector<double>& medial_mm, const std::vector<double>& lateral_mm);
   const PolynomialFit* temporal_fit() const { return has_temporal_fit_ ? &temporal_fit_ : nullptr; }
 
  private:
@@ -103,6 +117,8 @@ class FittedKinematics {
   std::vector<PolynomialFit> fits_;
   bool has_temporal_fit_ = false;
   PolynomialFit temporal_fit_;
+  bool has_contact_ml_ = false;
+  std::array<ChannelPolynomial, 2> contact_ml_{};  // medial, lateral; mm against flexion deg
 };
 
 // Outten eq. 2.2.1 and its first two derivatives (rad, per unit t).

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "lowerlimb/compartment_split.hpp"
 #include "lowerlimb/conventions.hpp"
 #include "lowerlimb/patella.hpp"
 
@@ -46,6 +47,10 @@ class RegistrationMotion : public model::FrameElement {
     lateral_ap_ = q.add("contact_lateral_ap", model::Dimension::Length);
     ligament_angle_ = q.add("patellar_ligament_angle", model::Dimension::Angle);
     tilt_ = q.add("patella_tilt", model::Dimension::Angle);
+    if (kinematics_.has_contact_ml()) {
+      medial_ml_ = q.add("contact_medial_ml", model::Dimension::Length);
+      lateral_ml_ = q.add("contact_lateral_ml", model::Dimension::Length);
+    }
   }
 
   bool before_solve(const model::Model& model, model::Data& data, double t) const override {
@@ -60,6 +65,13 @@ class RegistrationMotion : public model::FrameElement {
     data.quantity(lateral_ap_) = s[Channel::ContactLateralAp].value;
     data.quantity(ligament_angle_) = s[Channel::PatellarLigamentAngle].value;
     data.quantity(tilt_) = s[Channel::PatellaTilt].value;
+    if (medial_ml_ >= 0) {
+      // Image-frame Tib 3 components, mirrored like femur_pos_z onto canonical + lateral.
+      double medial = 0.0, lateral = 0.0;
+      kinematics_.contact_ml(t, medial, lateral);
+      data.quantity(medial_ml_) = mirror_.component_sign(2) * medial;
+      data.quantity(lateral_ml_) = mirror_.component_sign(2) * lateral;
+    }
     const bool finite = std::isfinite(s.flexion.value) && tibia.rotation.allFinite() &&
                         femur.acceleration.allFinite() && femur.angular_acceleration.allFinite();
     if (!finite) data.status.model_message = "the fitted kinematics are not finite";
@@ -145,6 +157,7 @@ class RegistrationMotion : public model::FrameElement {
   kane::BodyId tibia_, femur_;
   Vector3d pivot_from_g_, tibial_centroid_from_pivot_, femoral_centroid_from_g_;
   int flexion_ = -1, medial_ap_ = -1, lateral_ap_ = -1, ligament_angle_ = -1, tilt_ = -1;
+  int medial_ml_ = -1, lateral_ml_ = -1;
 };
 
 class MeanContact : public model::FrameElement {
@@ -259,6 +272,7 @@ class Patella : public model::FrameElement {
 }  // namespace
 
 void register_knee_elements(model::ElementRegistry& registry, const RegistrationContext& context) {
+  register_compartment_element(registry);
   registry.add("outten_registration", [context](const YamlNode& spec, model::Builder& b) {
     return std::make_unique<RegistrationMotion>(spec, b, context);
   });

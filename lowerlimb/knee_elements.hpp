@@ -9,7 +9,9 @@
 //   tibia (-flexion, b2, b1) and the centroid-to-centroid vector, all mirrored onto the canonical
 //   frame. Keys: tibia, femur (bodies), pivot, tibial_centroid, femoral_centroid (points).
 //   Quantities: flexion [rad], contact_medial_ap, contact_lateral_ap [m, + anterior],
-//   patellar_ligament_angle, patella_tilt [rad] (registration channels at t, SI).
+//   patellar_ligament_angle, patella_tilt [rad] (registration channels at t, SI); when the
+//   kinematics have them, contact_medial_ml, contact_lateral_ml [m, + lateral] (mirrored), which
+//   compartment_split (lowerlimb/compartment_split.hpp, registered here too) then uses.
 // outten_contact: one contact point, the mean of the medial and lateral contacts (Outten 2.1.3),
 //   on the plateau at `plateau_midpoint_m` (tibia axes, from the tibial origin) moved by the
 //   mean AP position (+ anterior = -Tib1) and placed at `ml_m` (+ lateral) across.

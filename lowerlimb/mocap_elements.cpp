@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/output.hpp"
+#include "lowerlimb/compartment_split.hpp"
 #include "lowerlimb/flexor_lines.hpp"
 #include "lowerlimb/patella.hpp"
 #include "lowerlimb/patellar_curves.hpp"
@@ -118,9 +119,6 @@ class MorrisonReduction : public model::FrameElement {
     const YamlNode gas_femoral = spec.child("gastrocnemius_femoral");
     if (gas_femoral.size() != 2) gas_femoral.fail("expected two dependent loads on the femur");
     for (std::size_t i = 0; i < 2; ++i) gas_femoral_[i] = b.load(gas_femoral.at(i));
-    intercondylar_m_ = b.positive(spec.child("intercondylar_distance_m"));
-    axial_ = b.required_quantity(spec, "F_TF2");
-    varus_axis_torque_ = b.required_quantity(spec, "T_TF1");
     ankle_share_ = b.number(spec.child("gastrocnemius_ankle_share"));
     if (!(ankle_share_ >= 0.0 && ankle_share_ <= 1.0))
       spec.child("gastrocnemius_ankle_share").fail("must lie in [0, 1] (0 = off)");
@@ -174,8 +172,6 @@ class MorrisonReduction : public model::FrameElement {
     hamstrings_ = q.add("hamstrings", Dimension::Force);
     gastrocnemius_ = q.add("gastrocnemius", Dimension::Force);
     gas_known_ = q.add("gastrocnemius_from_ankle", Dimension::Force);
-    medial_ = q.add("tf_medial", Dimension::Force);
-    lateral_compartment_ = q.add("tf_lateral", Dimension::Force);
     pl_to_q_ = q.add("patella.pl_to_quadriceps", Dimension::None);
     pfn_to_q_ = q.add("patella.pfn_to_quadriceps", Dimension::None);
     contact_ap_ = q.add("contact_ap", Dimension::Length);
@@ -277,12 +273,6 @@ class MorrisonReduction : public model::FrameElement {
     data.quantity(ground_[1]) = local.y();
     data.quantity(ground_[2]) = side_sign_ * local.z();
     for (const auto& [from, to] : lateral_) data.quantity(to) = side_sign_ * data.quantity(from);
-    // Two condylar contacts intercondylar_m_ apart share the axial force and the femur's torque
-    // about the tibia's AP axis: F_m + F_l = axial, (F_m - F_l) d / 2 = valgus-inducing torque.
-    const double axial = -data.quantity(axial_);
-    const double valgus = -side_sign_ * data.quantity(varus_axis_torque_);
-    data.quantity(medial_) = 0.5 * axial + valgus / intercondylar_m_;
-    data.quantity(lateral_compartment_) = 0.5 * axial - valgus / intercondylar_m_;
   }
 
  private:
@@ -425,9 +415,8 @@ class MorrisonReduction : public model::FrameElement {
   std::array<kane::LoadId, 2> flexor_femoral_{};
   kane::LoadId gas_tibial_;
   std::array<kane::LoadId, 2> gas_femoral_{};
-  double ankle_share_ = 0.0, intercondylar_m_ = 0.04;
-  int gas_known_ = -1, medial_ = -1, lateral_compartment_ = -1, axial_ = -1,
-      varus_axis_torque_ = -1;
+  double ankle_share_ = 0.0;
+  int gas_known_ = -1;
   kane::BodyId tibia_, femur_;
   kane::PointId midpoint_, contact_;
   Vector3d tibia_g_, femur_g_, contact_from_origin_, tuberosity_, quadriceps_origin_;
@@ -446,6 +435,7 @@ class MorrisonReduction : public model::FrameElement {
 }  // namespace
 
 void register_mocap_elements(model::ElementRegistry& registry, const MocapContext& context) {
+  register_compartment_element(registry);
   registry.add("mocap_motion", [context](const YamlNode& spec, model::Builder& b) {
     return std::make_unique<MocapMotion>(spec, b, context);
   });

@@ -35,23 +35,21 @@
 //   Keys: muscle (unknown), quadriceps, patellofemoral_normal, patellofemoral_ml (dependent loads
 //   on the femur), patella_midpoint, contact (points), flexor_tibial (3 dependent loads on the
 //   tibia), flexor_femoral (2 on the femur), gastrocnemius_tibial (1 on the tibia),
-//   gastrocnemius_femoral (2 on the femur), gastrocnemius_ankle_share, intercondylar_distance_m
-//   (medial/lateral split below), tibial_tuberosity_m (tibia), quadriceps_origin_m
-//   (femur), ligament_length_m, patella_length_m, max_isometric_force_N {semimembranosus,
-//   semitendinosus, biceps_femoris_long, biceps_femoris_short, gastrocnemius_medial,
-//   gastrocnemius_lateral}, flexors (morrison | hamstrings | gastrocnemius), lateral (quantities
-//   whose component along the leg's lateral axis is wanted: NAME.lateral = +NAME on a right leg,
-//   -NAME on a left one, since z points right on both).
-//   Quantities: knee_extension_moment [N m], ankle_plantarflexion_moment [N m] (on the foot by
-//   the shank), muscle_group (1 quadriceps, 2 hamstrings, 3 gastrocnemius), patellar_ligament,
-//   hamstrings, gastrocnemius [N, tension; 0 when not carrying], gastrocnemius_from_ankle [N],
+//   gastrocnemius_femoral (2 on the femur), gastrocnemius_ankle_share, tibial_tuberosity_m (tibia),
+//   quadriceps_origin_m (femur), ligament_length_m, patella_length_m, max_isometric_force_N
+//   {semimembranosus, semitendinosus, biceps_femoris_long, biceps_femoris_short,
+//   gastrocnemius_medial, gastrocnemius_lateral}, flexors (morrison | hamstrings | gastrocnemius),
+//   lateral (quantities whose component along the leg's lateral axis is wanted: NAME.lateral =
+//   +NAME on a right leg, -NAME on a left one, since z points right on both). Quantities:
+//   knee_extension_moment [N m], ankle_plantarflexion_moment [N m] (on the foot by the shank),
+//   muscle_group (1 quadriceps, 2 hamstrings, 3 gastrocnemius), patellar_ligament, hamstrings,
+//   gastrocnemius [N, tension; 0 when not carrying], gastrocnemius_from_ankle [N],
 //   patella.pl_to_quadriceps, patella.pfn_to_quadriceps (0 when the extensors do not carry),
 //   contact_ap [m, + anterior of the knee centre], ground_posterior, ground_superior,
-//   ground_lateral [N, tibia axes], and NAME.lateral for each `lateral` entry; tf_medial,
-//   tf_lateral [N, compressive]: the axial force shared by two condylar contacts
-//   intercondylar_distance_m apart, symmetric about the contact point, that also carry the femur's
-//   torque about the tibia's AP axis: F_m + F_l = axial, (F_m - F_l) d / 2 = valgus-inducing torque
-//   on the tibia.
+//   ground_lateral [N, tibia axes], and NAME.lateral for each `lateral` entry.
+// The medial/lateral split is the shared compartment_split element
+// (lowerlimb/compartment_split.hpp, registered here too): two contacts intercondylar_distance_m
+// apart, symmetric about the contact.
 #include <memory>
 
 #include "lowerlimb/mocap_trial.hpp"

@@ -127,6 +127,21 @@ std::vector<plot::WrittenFigure> write_inverse_figures(const NumericTable& loads
            {"F_{TF-2} (axial)", "tf_axial_bw"},
            {"F_{TF-3} (ML)", "tf_ml_bw"}}),
       "fig3_4_tf_forces");
+  if (std::find(loads.columns.begin(), loads.columns.end(), "tf_medial_bw") !=
+      loads.columns.end()) {
+    const std::vector<double> code = required_column(loads, "tf_lift_off");
+    const long lifted = std::count_if(code.begin(), code.end(), [](double c) { return c != 0.0; });
+    add(flexion_and_time_figure(
+            loads, "Medial and lateral tibiofemoral compartment forces", "Force (BW)",
+            "Two-point statics split of F_{TF-2} and T_{TF-1} (Schipplein & Andriacchi 1991): "
+            "contacts at contact_medial_ml_mm / contact_lateral_ml_mm; + compressive. A negative "
+            "value is where that contact would have to pull (lift-off): " +
+                std::to_string(lifted) + " of " + std::to_string(code.size()) + " frames.",
+            {{"medial", "tf_medial_bw"},
+             {"lateral", "tf_lateral_bw"},
+             {"F_{TF-2} (axial)", "tf_axial_bw"}}),
+        "tf_compartments");
+  }
   add(flexion_and_time_figure(
           loads, "Knee torques on the tibia by the femur (Outten Fig 3.5)", "Torque (BW m)",
           "+T_{TF-1}: valgus-inducing torque; +T_{TF-2}: torque inducing internal rotation of the "

@@ -6,6 +6,8 @@
 // versus time), signs as lowerlimb/conventions.hpp section 4 and the thesis's captions:
 //   fig3_4_tf_forces        F_TF-1 (+ posterior on the femur), F_TF-2 (axial, + compression),
 //                           F_TF-3 (+ medial on the femur)                        (BW)
+//   tf_compartments         medial and lateral compartment forces and the axial total (BW), when
+//                           the table has them (lowerlimb/compartment_split.hpp)
 //   fig3_5_knee_torques     T_TF-1 (+ valgus-inducing), T_TF-2 (+ internal tibial rotation) (BW m)
 //   fig3_6_patellar_forces  F_Q, F_PL, F_PFn, F_PFml (+ medial on the femur)      (BW)
 //   fig3_7_hip_forces       F_H-1 (+ posterior), F_H-2 (+ downward), F_H-3 (+ medial), on the femur

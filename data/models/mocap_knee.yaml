@@ -113,7 +113,6 @@ elements:
     gastrocnemius_tibial: gastrocnemius_tibial
     gastrocnemius_femoral: [gastrocnemius_femoral_1, gastrocnemius_femoral_2]
     gastrocnemius_ankle_share: $gastrocnemius_ankle_share
-    intercondylar_distance_m: $intercondylar_distance_m
     tibial_tuberosity_m: ["$tibia_scale * $outten_landmarks_m.tibial_tuberosity.anterior",
                           "$tibia_scale * $outten_landmarks_m.tibial_tuberosity.superior",
                           "$side_sign * $tibia_scale * $outten_landmarks_m.tibial_tuberosity.lateral"]
@@ -125,6 +124,15 @@ elements:
     max_isometric_force_N: $flexor_max_isometric_force_N
     flexors: $flexors
     lateral: [F_TF3, T_TF1, T_TF2, F_H3, T_H1, T_H2, patellofemoral_ml]
+  # Medial/lateral split (lowerlimb/compartment_split.hpp): two condylar contacts
+  # intercondylar_distance_m apart, symmetric about the contact point (ISB z = side_sign * lateral).
+  - type: compartment_split
+    axial_force: F_TF2
+    ap_torque: T_TF1
+    lateral_sign: $side_sign
+    reference_ml_m: 0
+    medial_ml_m: "-0.5 * $intercondylar_distance_m"
+    lateral_ml_m: "0.5 * $intercondylar_distance_m"
 
 # Columns of loads.csv: those of `jointload inverse` (same names, units and signs) without the
 # ligament bundles, plus the joint angles and what the reduction chose.
@@ -143,6 +151,7 @@ outputs:
   - {column: tf_resultant_N, norm: [F_TF1, F_TF2, F_TF3], unit: N, normalise: body_weight}
   - {column: tf_medial_N, value: tf_medial, unit: N, normalise: body_weight, frame: tibia, meaning: "axial force on the medial condyle (two contacts intercondylar_distance_m apart carry the axial force and the valgus torque)"}
   - {column: tf_lateral_N, value: tf_lateral, unit: N, normalise: body_weight, frame: tibia, meaning: "axial force on the lateral condyle"}
+  - {column: tf_lift_off, value: tf_lift_off, meaning: "0 both compressed; 1 the medial contact would pull (lift-off), 2 the lateral, 3 both"}
   - {column: tf_torque_valgus_Nm, value: -T_TF1.lateral, unit: Nm, normalise: body_weight_metre, frame: tibia, meaning: "+ valgus-inducing, on the tibia by the femur"}
   - {column: tf_torque_internal_Nm, value: T_TF2.lateral, unit: Nm, normalise: body_weight_metre, frame: tibia, meaning: "+ internal rotation of the tibia, on the tibia by the femur"}
   - {column: hip_ap_N, value: -F_H1, unit: N, normalise: body_weight, frame: femur, meaning: "+ posterior, pelvis on femur"}

@@ -95,6 +95,15 @@ motion:
 
 elements:
   - {type: outten_contact, point: tibiofemoral_contact, plateau_midpoint_m: $tibia_landmarks_m.plateau_midpoint, ml_m: $contact_ml_m}
+  # Medial/lateral compartments (lowerlimb/compartment_split.hpp): the registration's contact ML
+  # channels when it has both, else intercondylar_distance_m apart about the plateau midpoint.
+  - type: compartment_split
+    axial_force: F_TF2
+    ap_torque: T_TF1
+    lateral_sign: 1                 # canonical frame: tibia 3 axis lateral
+    reference_ml_m: $contact_ml_m   # where F_TF and T_TF act
+    medial_ml_m: "-0.5 * $intercondylar_distance_m"
+    lateral_ml_m: "0.5 * $intercondylar_distance_m"
   - type: outten_patella
     patellar_ligament: F_PL
     quadriceps: quadriceps
@@ -118,6 +127,11 @@ outputs:
   - {column: tf_axial_N, value: -F_TF2, unit: N, normalise: body_weight, frame: tibia, meaning: "+ compression along the tibial long axis"}
   - {column: tf_ml_N, value: F_TF3, unit: N, normalise: body_weight, frame: tibia, meaning: "+ medially directed force on the femur by the tibia"}
   - {column: tf_resultant_N, norm: [F_TF1, F_TF2, F_TF3], unit: N, normalise: body_weight}
+  - {column: tf_medial_N, value: tf_medial, unit: N, normalise: body_weight, frame: tibia, meaning: "+ compressive, medial contact (two-point split of tf_axial and the valgus torque)"}
+  - {column: tf_lateral_N, value: tf_lateral, unit: N, normalise: body_weight, frame: tibia, meaning: "+ compressive, lateral contact"}
+  - {column: tf_lift_off, value: tf_lift_off, meaning: "0 both compressed; 1 the medial contact would pull (lift-off), 2 the lateral, 3 both"}
+  - {column: contact_medial_ml_mm, value: compartment.medial_ml, unit: mm, frame: tibia, meaning: "medial contact, + lateral of the plateau midpoint"}
+  - {column: contact_lateral_ml_mm, value: compartment.lateral_ml, unit: mm, frame: tibia, meaning: "lateral contact, + lateral of the plateau midpoint"}
   - {column: tf_torque_valgus_Nm, value: -T_TF1, unit: Nm, normalise: body_weight_metre, frame: tibia, meaning: "+ valgus-inducing, on the tibia by the femur"}
   - {column: tf_torque_internal_Nm, value: -T_TF2, unit: Nm, normalise: body_weight_metre, frame: tibia, meaning: "+ internal rotation of the tibia, on the tibia by the femur"}
   - {column: hip_ap_N, value: F_H1, unit: N, normalise: body_weight, frame: ground, meaning: "+ posterior, pelvis on femur"}

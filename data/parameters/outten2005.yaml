@@ -55,6 +55,10 @@ tibia_landmarks_m:           # Table A.2, left columns (origin: tibial KJC)
   plateau_midpoint: [0.0, 0.0, 0.0]           # AP contact origin (Outten: plateau midpoint)
 
 contact_ml_m: 0.0            # ML position (+ lateral) of the mean contact on the plateau
+# Medial/lateral split (lowerlimb/compartment_split.hpp): without the registration's
+# contact_medial_ml_mm / contact_lateral_ml_mm, two contacts this far apart, symmetric about the
+# plateau midpoint. 40 mm is a choice (the thesis has one contact); the gait-lab model uses the same.
+intercondylar_distance_m: 0.04
 
 patella:                     # Outten 2.2.8-2.2.11
   ligament_length_m: 0.0645  # patellar ligament, inextensible (Clement et al. 1989)

@@ -9,6 +9,7 @@
 // of a length difference L - L0 of nearly equal numbers set the error, not the model.
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -24,7 +25,16 @@ void expect_golden(const std::string& subject) {
   const NumericTable loads = run_inverse(s.subject, s.kinematics, {}).result.table();
   const Table golden =
       read_csv((root / "tests/lowerlimb/data/golden" / (subject + "_loads.csv")).string());
-  ASSERT_EQ(loads.columns, golden.columns);
+  // Columns added since (the compartment split, lowerlimb/compartment_split.hpp) are checked by
+  // their own tests; every golden column must still be there, in the same order.
+  std::vector<std::size_t> index;
+  std::size_t next = 0;
+  for (const std::string& name : golden.columns) {
+    while (next < loads.columns.size() && loads.columns[next] != name) ++next;
+    ASSERT_LT(next, loads.columns.size()) << "column " << name << " missing or out of order";
+    index.push_back(next++);
+  }
+  ASSERT_EQ(loads.columns.size(), golden.columns.size() + 7);  // 5 columns and 2 _bw copies
   ASSERT_EQ(loads.rows.size(), golden.rows());
   double worst = 0.0;
   std::string worst_column;
@@ -37,7 +47,7 @@ void expect_golden(const std::string& subject) {
       scale = std::max(scale, std::abs(golden.number(r, static_cast<int>(c))));
     for (std::size_t r = 0; r < golden.rows(); ++r) {
       const double error =
-          std::abs(loads.rows[r][c] - golden.number(r, static_cast<int>(c))) / scale;
+          std::abs(loads.rows[r][index[c]] - golden.number(r, static_cast<int>(c))) / scale;
       if (error > worst) worst = error, worst_column = name;
       EXPECT_LE(error, 1e-12) << subject << " " << name << " frame " << r;
     }
