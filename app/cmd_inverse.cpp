@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "lowerlimb/compartment_split.hpp"
 #include "lowerlimb/inverse_run.hpp"
 #include "studies/sample_study.hpp"
 
@@ -31,6 +32,10 @@ void run(const InverseOptions& o) {
       lowerlimb::run_inverse(loaded.subject, loaded.kinematics, options);
   for (const std::string& warning : result.result.warnings)
     std::cerr << "jointload: warning: " << warning << '\n';
+  // Lift-off is a result of the two-point split, not a failure: a note, silenced by -q.
+  if (!o.quiet)
+    for (const std::string& note : lowerlimb::lift_off_warnings(result.result, "flexion_deg"))
+      std::cerr << "jointload: note: " << note << '\n';
   // The same writer as `jointload study sample`: loads.csv/.sto, summary.yaml, (audit), figures
   // with --plots, and report.md.
   studies::SampleStudy study{loaded.subject, result, 0.0};

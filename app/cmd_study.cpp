@@ -2,10 +2,12 @@
 // top of the inverse model. Each writes its tables, figures and report.md into -o OUTDIR; long
 // runs print one progress line per finished inverse run on stderr and use every core (--threads);
 // results never depend on the thread count.
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "common/output.hpp"
 #include "common/table.hpp"
 #include "lowerlimb/inverse_run.hpp"
+#include "studies/cohort_spm.hpp"
 #include "studies/cohort_study.hpp"
 #include "studies/rollback_study.hpp"
 #include "studies/sample_study.hpp"
@@ -87,6 +90,11 @@ std::string seconds_text(double s) {
 // ---- compare ----
 struct CompareOptions : CommonOptions {
   std::string metric;
+  bool spm = false;
+  int spm_nodes = 101;
+  double alpha = 0.05;
+  std::size_t permutations = 10000;
+  std::uint64_t seed = 1;
 };
 
 void run_compare(const CompareOptions& o) {
@@ -103,6 +111,17 @@ void run_compare(const CompareOptions& o) {
   out.plots = o.plots;
   out.thesis_reference =
       is_bundled(o.input, studies::default_cohort_path()) && result.metric == "tf_axial_bw";
+  std::optional<studies::CohortSpm> spm;
+  if (o.spm) {
+    studies::CohortSpmOptions spm_options;
+    spm_options.nodes = o.spm_nodes;
+    spm_options.alpha = o.alpha;
+    spm_options.permutations = o.permutations;
+    spm_options.seed = o.seed;
+    spm_options.threads = o.threads;
+    spm = studies::run_cohort_spm(result, spm_options);
+    out.spm = &*spm;
+  }
   studies::write_cohort_outputs(result, o.output, out);
   if (o.quiet) return;
   std::cout << "jointload study compare: " << result.subjects.size() << " subjects in "
@@ -114,6 +133,20 @@ void run_compare(const CompareOptions& o) {
               << format_number(result.comparison.groups[g].mean) << '\n';
   if (result.comparison.two_groups)
     std::cout << "  Welch p = " << format_number(result.comparison.two_groups->welch.p) << '\n';
+  if (!spm) return;
+  const auto span_text = [&](const stats::Cluster& c, double p) {
+    const studies::ClusterSpan span = studies::cluster_span(spm->curves.x, c);
+    return format_number(span.start_deg) + " to " + format_number(span.end_deg) +
+           " deg, p = " + format_number(p);
+  };
+  std::cout << "  SPM " << spm->rft.field.test << " over " << format_number(spm->curves.x.front())
+            << "-" << format_number(spm->curves.x.back()) << " deg: RFT threshold "
+            << format_number(spm->rft.threshold) << ", permutation threshold "
+            << format_number(spm->permutation.threshold) << '\n';
+  for (const auto& c : spm->rft.clusters)
+    std::cout << "    RFT cluster " << span_text(c, c.p) << '\n';
+  for (const auto& c : spm->permutation.clusters)
+    std::cout << "    permutation cluster " << span_text(c, c.p) << '\n';
 }
 
 // ---- rollback ----
@@ -181,10 +214,23 @@ void setup(CLI::App& command) {
   c->add_option("--metric", compare->metric,
                 "loads column whose maximum per subject is compared (default: the cohort's, "
                 "tf_axial_bw)");
+  c->add_flag("--spm", compare->spm,
+              "also compare whole curves: SPM two-sample t (ANOVA F for 3+ groups) with random "
+              "field theory over a common flexion grid, checked by a permutation test");
+  c->add_option("--spm-nodes", compare->spm_nodes, "nodes of the common flexion grid (default 101)")
+      ->check(CLI::Range(2, 100000));
+  c->add_option("--alpha", compare->alpha, "SPM family-wise error rate (default 0.05)")
+      ->check(CLI::Range(1e-6, 0.5));
+  c->add_option("--permutations", compare->permutations,
+                "permutation test: at most this many relabellings; all when there are fewer "
+                "(default 10000)")
+      ->check(CLI::Range(100, 100000000));
+  c->add_option("--seed", compare->seed, "permutation test seed (default 1)");
   add_common(*c, *compare, true);
   c->footer(
       "Writes subjects.csv, stats.yaml (jointload stats keys), cohort_box and cohort_curves "
-      "figures\nand report.md.");
+      "figures\nand report.md; with --spm also curves_METRIC.csv (subject x node matrix), "
+      "spm.yaml and\nthe spm_METRIC and spm_METRIC_permutation figures.");
   c->callback([compare] { run_compare(*compare); });
 
   auto rollback = std::make_shared<RollbackCliOptions>();

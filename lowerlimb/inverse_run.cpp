@@ -2,7 +2,6 @@
 
 #include "common/error.hpp"
 #include "common/output.hpp"
-#include "lowerlimb/compartment_split.hpp"
 #include "model/solve.hpp"
 
 namespace jointload::lowerlimb {
@@ -19,8 +18,6 @@ InverseRun run_inverse(const InverseModel& model, const InverseRunOptions& optio
   run_options.body_weight_N = run.body_weight_N;
   run_options.audit = options.audit;
   run.result = model::run_frames(model.model, times, run_options);
-  for (std::string& w : lift_off_warnings(run.result, "flexion_deg"))
-    run.result.warnings.push_back(std::move(w));
   return run;
 }
 

@@ -3,7 +3,6 @@
 #include "common/output.hpp"
 #include "common/yaml_writer.hpp"
 #include "lowerlimb/anthropometry.hpp"
-#include "lowerlimb/compartment_split.hpp"
 #include "lowerlimb/mocap_elements.hpp"
 #include "model/compile.hpp"
 #include "model/solve.hpp"
@@ -74,8 +73,6 @@ MocapRun run_mocap_model(std::shared_ptr<const MocapTrialData> trial, kin::Sex s
   model::RunOptions run_options;
   run_options.body_weight_N = run.body_weight_N;
   run.result = model::run_frames(*run.model, run.times, run_options);
-  for (std::string& w : lift_off_warnings(run.result, "t"))
-    run.result.warnings.push_back(std::move(w));
   return run;
 }
 

@@ -50,6 +50,17 @@ void write_run_outputs(const model::RunResult& result, const RunOutputInfo& info
   y.key("frames").value(result.frames);
   y.key("max_condition_estimate").value(result.max_condition_estimate);
   y.key("warnings").value(result.warnings.size());
+  if (result.has_column("tf_lift_off")) {
+    // Compartment lift-off (lowerlimb/compartment_split.hpp): frames where a contact would pull.
+    const std::vector<double> code = result.column("tf_lift_off");
+    std::size_t medial = 0, lateral = 0;
+    for (const double c : code) {
+      medial += (static_cast<int>(c) & 1) != 0;
+      lateral += (static_cast<int>(c) & 2) != 0;
+    }
+    y.key("lift_off_frames_medial").value(medial);
+    y.key("lift_off_frames_lateral").value(lateral);
+  }
   y.key("columns").begin_map();
   for (const model::OutputColumn& c : result.schema.columns) {
     y.key(c.name).begin_flow_map().key("unit").value(c.unit);

@@ -15,6 +15,7 @@
 #include "common/yaml_file.hpp"
 #include "lowerlimb/inverse_run.hpp"
 #include "report/report.hpp"
+#include "studies/cohort_spm.hpp"
 #include "studies/sample_study.hpp"
 
 namespace jointload::studies {
@@ -357,8 +358,15 @@ void write_cohort_outputs(const CohortResult& result, const fs::path& folder,
     plot::BoxFigure box;
     box.title = "Maximum " + plain_lower_first(without_unit(label)) + " by group";
     box.y_label = "Maximum " + plain_lower_first(label);
-    box.caption = "Maximum of " + metric + " per subject over " + range_text +
-                  " of the deep knee bend (Outten 2005 Fig 3.13).";
+    box.caption =
+        "Maximum of " + metric + " per subject over " + range_text +
+        " of the deep knee bend (Outten 2005 Fig 3.13). " +
+        (comparison.two_groups
+             ? "Welch t-test p = " + format_number(comparison.two_groups->welch.p) +
+                   " (Mann-Whitney U p = " + format_number(comparison.two_groups->mann_whitney.p) +
+                   ")."
+             : "Kruskal-Wallis p = " + format_number(comparison.kruskal.p) +
+                   ", ANOVA p = " + format_number(comparison.anova.p) + ".");
     const stats::NamedGroups groups = metric_groups(result);
     for (std::size_t g = 0; g < groups.names.size(); ++g)
       box.groups.push_back({groups.names[g], groups.values[g]});
@@ -369,19 +377,19 @@ void write_cohort_outputs(const CohortResult& result, const fs::path& folder,
     curves.caption = "One curve per subject over " + range_text +
                      "; signs as in lowerlimb/conventions.hpp (tf_axial: + compression).";
     curves.panel_columns = static_cast<int>(std::min<std::size_t>(comparison.names.size(), 3));
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    // Legend entries: the subject names without the prefix every subject shares ("cohort_").
+    std::size_t prefix = result.subjects.empty() ? 0 : result.subjects.front().name.size();
+    for (const CohortSubjectResult& s : result.subjects) {
+      std::size_t k = 0;
+      while (k < prefix && k < s.name.size() && s.name[k] == result.subjects.front().name[k]) ++k;
+      prefix = k;
+    }
     for (const std::string& g : comparison.names) {
       plot::Panel& panel = curves.add_panel("Flexion angle (deg)", label, g);
       std::vector<const CohortSubjectResult*> members;
       for (const CohortSubjectResult& s : result.subjects)
         if (s.group == g) members.push_back(&s);
-      // Legend entries without the group's common name prefix ("cohort_tka_03" -> "03").
-      std::size_t prefix = members.empty() ? 0 : members.front()->name.size();
-      for (const CohortSubjectResult* s : members) {
-        std::size_t k = 0;
-        while (k < prefix && k < s->name.size() && s->name[k] == members.front()->name[k]) ++k;
-        prefix = k;
-      }
-      double low = std::numeric_limits<double>::infinity(), high = -low;
       for (const CohortSubjectResult* s : members) {
         const std::string short_name = s->name.substr(std::min(prefix, s->name.size()));
         panel.add_series(short_name.empty() ? s->name : short_name, s->flexion_deg,
@@ -391,12 +399,16 @@ void write_cohort_outputs(const CohortResult& result, const fs::path& folder,
           high = std::max(high, v);
         }
       }
-      // Head room above the curves for the legend.
-      if (std::isfinite(low) && std::isfinite(high) && high > low)
-        panel.y_range = plot::AxisRange{low - 0.05 * (high - low), high + 0.45 * (high - low)};
     }
+    // One y axis for every group, with head room above the curves for the legend.
+    if (std::isfinite(low) && std::isfinite(high) && high > low)
+      for (plot::Panel& panel : curves.panels)
+        panel.y_range = plot::AxisRange{low - 0.05 * (high - low), high + 0.6 * (high - low)};
     run_report.add_figure(plot::write_figure(curves, folder / "cohort_curves", options.figure));
   }
+  if (options.spm)
+    write_cohort_spm_outputs(*options.spm, metric, folder, options.plots, options.figure,
+                             run_report);
   run_report.add_output(folder / "subjects.csv", "maximum of the metric per subject");
   run_report.add_output(folder / "stats.yaml", "group statistics and tests (jointload stats keys)");
   run_report.add_note(

@@ -99,8 +99,11 @@ CohortResult run_cohort_study(const Cohort& cohort, const CohortOptions& options
 // The metric values as groups, in cohort order.
 stats::NamedGroups metric_groups(const CohortResult& result);
 
+struct CohortSpm;  // studies/cohort_spm.hpp
+
 struct CohortOutputOptions {
   bool plots = true;
+  const CohortSpm* spm = nullptr;  // with --spm: its outputs join the study's (cohort_spm.hpp)
   plot::FigureOptions figure;
   bool thesis_reference = false;  // the bundled cohort: print Outten's numbers beside ours
 };
@@ -108,8 +111,10 @@ struct CohortOutputOptions {
 // Writes into `folder` (created): subjects.csv (subject, group, metric, value, flexion_at_max_deg,
 // t_at_max, file), stats.yaml (studies/group_comparison.hpp keys, shortest exact numbers; the same
 // as `jointload stats subjects.csv --digits 0` apart from the heading), and with plots the box plot
-// cohort_box (Fig 3.13) and cohort_curves (the metric versus flexion of every subject), then
-// report.md. Result files are complete or absent (AtomicFile).
+// cohort_box (Fig 3.13; its caption gives the Welch p for two groups, else Kruskal-Wallis and
+// ANOVA p) and cohort_curves (the metric versus flexion of every subject, named in the legend,
+// one panel per group on one shared y axis), then report.md. Result files are complete or absent
+// (AtomicFile).
 void write_cohort_outputs(const CohortResult& result, const std::filesystem::path& folder,
                           const CohortOutputOptions& options);
 

@@ -7,6 +7,7 @@
 
 #include "common/output_folder.hpp"
 #include "common/progress.hpp"
+#include "lowerlimb/compartment_split.hpp"
 
 namespace jointload::studies {
 
@@ -46,6 +47,8 @@ void write_sample_outputs(const SampleStudy& study, const fs::path& destination,
     run_report.add_note("Provenance: " + study.subject.provenance);
   report::add_inverse_key_numbers(run_report, loads, options.thesis_reference);
   for (const std::string& w : study.run.result.warnings) run_report.add_note("Warning: " + w);
+  for (const std::string& w : lowerlimb::lift_off_warnings(study.run.result, "flexion_deg"))
+    run_report.add_note("Note: " + w + " (two-point split, lowerlimb/compartment_split.hpp).");
   report::write_inverse_outputs(study.run, study.subject, folder);
   if (options.plots)
     for (const plot::WrittenFigure& f :

@@ -65,6 +65,23 @@ TEST_F(StudyCli, CompareWritesTablesStatsFiguresAndReport) {
   EXPECT_NE(report.find("cohort_tka_07_registration.csv"), std::string::npos);  // hashed input
 }
 
+TEST_F(StudyCli, CompareSpmWritesCurveMatrixFieldAndFigures) {
+  const CommandResult r =
+      run("study compare -o " + quoted_out() + " --frames 31 --threads 2 -q --spm --spm-nodes 41");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"curves_tf_axial_bw.csv", "spm.yaml", "spm_tf_axial_bw.png",
+                        "spm_tf_axial_bw_permutation.png"})
+    EXPECT_TRUE(fs::exists(out(f))) << f;
+  const Table curves = read_csv(out("curves_tf_axial_bw.csv"));
+  EXPECT_EQ(curves.rows(), 14u);
+  EXPECT_EQ(curves.columns.size(), 2u + 41u);
+  const YAML::Node spm = YAML::LoadFile(out("spm.yaml"));
+  EXPECT_EQ(spm["test"].as<std::string>(), "two-sample t");
+  EXPECT_EQ(spm["permutation"]["relabellings"].as<int>(), 3432);  // C(14, 7): exhaustive
+  EXPECT_GT(spm["rft"]["threshold"].as<double>(), 2.0);
+  EXPECT_NE(read_text_file(out("report.md")).find("SPM{t} clusters (RFT)"), std::string::npos);
+}
+
 TEST_F(StudyCli, CompareWithoutPlotsQuietAndAnotherMetric) {
   const CommandResult r =
       run("study compare -o " + quoted_out() + " --frames 11 --no-plots -q --metric quadriceps_bw");

@@ -144,7 +144,7 @@ TEST(CompartmentSplit, LiftOffIsWarnedWithItsRange) {
   for (double c : code) lifted += c != 0.0;
   ASSERT_GT(lifted, 0);
   bool warned = false;
-  for (const std::string& w : run.result.warnings)
+  for (const std::string& w : lift_off_warnings(run.result, "flexion_deg"))
     warned = warned || w.find("compartment lift-off: the ") != std::string::npos;
   EXPECT_TRUE(warned);
   std::filesystem::remove_all(dir);
