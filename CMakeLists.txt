@@ -152,6 +152,9 @@ if(JOINTLOAD_BUILD_BENCH)
     add_executable(bench_${stem} ${source})
     target_link_libraries(bench_${stem} PRIVATE jointload_lowerlimb jointload_forces
                           benchmark::benchmark jointload_warnings)
+    if(stem MATCHES "^study_")  # benchmarks of whole studies
+      target_link_libraries(bench_${stem} PRIVATE jointload_studies)
+    endif()
     set_target_properties(bench_${stem} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   endforeach()
 endif()

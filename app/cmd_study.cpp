@@ -2,6 +2,7 @@
 // top of the inverse model. Each writes its tables, figures and report.md into -o OUTDIR; long
 // runs print one progress line per finished inverse run on stderr and use every core (--threads);
 // results never depend on the thread count.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include "studies/cohort_study.hpp"
 #include "studies/rollback_study.hpp"
 #include "studies/sample_study.hpp"
+#include "studies/sensitivity_study.hpp"
 
 namespace jointload::app {
 namespace {
@@ -203,6 +205,46 @@ void run_sample(const SampleCliOptions& o) {
             << " frames, " << seconds_text(study.seconds) << " -> " << o.output << '\n';
 }
 
+// ---- sensitivity ----
+struct SensitivityCliOptions : CommonOptions {
+  std::size_t samples = 1000;
+  std::uint64_t seed = 1;
+  std::string distributions;
+  std::string parameters;
+};
+
+void run_sensitivity(const SensitivityCliOptions& o) {
+  studies::SensitivityOptions options;
+  options.samples = o.samples;
+  options.seed = o.seed;
+  options.threads = o.threads;
+  options.frames = o.frames;
+  options.distributions = o.distributions;
+  options.parameters_override = o.parameters;
+  const std::string path = o.input.empty() ? lowerlimb::default_subject_path() : o.input;
+  const studies::SensitivityResult result = studies::run_sensitivity_study(path, options);
+  studies::write_sensitivity_outputs(result, o.output, o.plots);
+  if (o.quiet) return;
+  std::cout << "jointload study sensitivity: " << result.subject.name << ", "
+            << result.samples.rows() << " samples of " << result.inputs.size() << " inputs, "
+            << seconds_text(result.seconds) << " on " << result.threads << " thread"
+            << (result.threads == 1 ? "" : "s") << " -> " << o.output << '\n';
+  for (const std::string& name : {std::string("tf_axial_bw"), std::string("quadriceps_bw")}) {
+    const std::size_t c = static_cast<std::size_t>(
+        std::find(result.curve_names.begin(), result.curve_names.end(), name) -
+        result.curve_names.begin());
+    const stats::RegressionRanking& r = result.rankings[c];
+    std::cout << "  peak " << name << ": mean "
+              << format_number(result.peak_distributions[c].summary.mean) << ", sd "
+              << format_number(result.peak_distributions[c].summary.sd) << "; R^2 "
+              << format_number(r.r_squared) << "; top inputs:";
+    for (std::size_t k = 0; k < std::min<std::size_t>(5, r.order.size()); ++k)
+      std::cout << (k ? "," : "") << ' ' << result.inputs[r.order[k]].name << " ("
+                << format_number(r.src[r.order[k]]) << ")";
+    std::cout << '\n';
+  }
+}
+
 void setup(CLI::App& command) {
   command.require_subcommand(1);
 
@@ -262,11 +304,37 @@ void setup(CLI::App& command) {
   add_common(*s, *sample, false);
   s->footer("Writes loads.csv, loads.sto, summary.yaml, the figures and report.md.");
   s->callback([sample] { run_sample(*sample); });
+
+  auto sensitivity = std::make_shared<SensitivityCliOptions>();
+  sensitivity->frames = 51;
+  CLI::App* m = command.add_subcommand(
+      "sensitivity",
+      "Monte Carlo sensitivity of the inverse model to attachments, stiffnesses, reference "
+      "strains, contacts, patellar angles and segment parameters");
+  m->add_option("subject", sensitivity->input,
+                "subject YAML (default: the bundled sample normal subject)");
+  m->add_option("--samples", sensitivity->samples, "Monte Carlo samples (default 1000)")
+      ->check(CLI::Range(3, 10000000));
+  m->add_option("--distributions", sensitivity->distributions,
+                "input distributions YAML (default data/sensitivity/outten2005_inputs.yaml; "
+                "format in stats/input_distributions.hpp, names and units in "
+                "studies/sensitivity_study.hpp)");
+  m->add_option("--seed", sensitivity->seed,
+                "random seed (default 1); same result for any --threads");
+  m->add_option("--parameters", sensitivity->parameters,
+                "parameter YAML deep-merged over the bundled defaults");
+  add_common(*m, *sensitivity, true);
+  m->footer(
+      "Default --frames 51. Writes samples.csv, peaks.yaml (peak distributions, standardised\n"
+      "regression ranking of the inputs), sensitivity_bands and tornado_* figures and report.md.");
+  m->callback([sensitivity] { run_sensitivity(*sensitivity); });
 }
 
 const bool registered = register_command(
-    "study", "studies: normal vs TKA comparison, rollback what-if sweep, sample-subject report", 50,
-    &setup);
+    "study",
+    "studies: normal vs TKA comparison, rollback what-if sweep, sample-subject report, Monte Carlo "
+    "sensitivity",
+    50, &setup);
 
 }  // namespace
 }  // namespace jointload::app

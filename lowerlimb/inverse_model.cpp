@@ -17,10 +17,19 @@ std::string default_parameters_path() {
 InverseModel build_inverse_model(const kin::Subject& subject,
                                  const kin::FittedKinematics& kinematics,
                                  const std::string& description) {
+  return build_inverse_model(subject, kinematics, description, "");
+}
+
+InverseModel build_inverse_model(const kin::Subject& subject,
+                                 const kin::FittedKinematics& kinematics,
+                                 const std::string& description,
+                                 const std::string& generated_parameters) {
   model::ElementRegistry registry;
   register_knee_elements(registry, RegistrationContext{subject, kinematics});
   model::CompileOptions options;
   options.parameters_override = subject.parameters_path;
+  options.generated_parameters = generated_parameters;
+  options.generated_parameters_source = "sampled parameters";
   if (!subject.acl_present) options.excluded_ligament_groups.push_back("acl");
   if (!subject.pcl_present) options.excluded_ligament_groups.push_back("pcl");
   InverseModel m;

@@ -29,5 +29,11 @@ std::string default_parameters_path();
 InverseModel build_inverse_model(const kin::Subject& subject,
                                  const kin::FittedKinematics& kinematics,
                                  const std::string& description = "");
+// The same with `generated_parameters` (YAML text, model::CompileOptions) layered over the
+// subject's parameters: the sensitivity study's per-sample parameter changes.
+InverseModel build_inverse_model(const kin::Subject& subject,
+                                 const kin::FittedKinematics& kinematics,
+                                 const std::string& description,
+                                 const std::string& generated_parameters);
 
 }  // namespace jointload::lowerlimb
