@@ -120,6 +120,40 @@ TEST(FittedKinematics, FittedYamlRoundTrips) {
   }
 }
 
+// The optional contact ML columns become channels when both are there (registration_9.csv has
+// only contact_medial_ml_mm): fitted, read back from a fitted YAML, evaluated in metres.
+TEST(FittedKinematics, ContactMlChannelsComeAsAPair) {
+  RegistrationTable table = table_without_time();
+  ASSERT_TRUE(table.contact_medial_ml_mm.has_value());
+  ASSERT_FALSE(table.contact_lateral_ml_mm.has_value());
+  EXPECT_FALSE(FittedKinematics::from_registration(table, 120.0).has_contact_ml());
+  std::vector<double> lateral;
+  for (const double b : table.flexion_deg) lateral.push_back(21.0 - 0.02 * b);
+  table.contact_lateral_ml_mm = lateral;
+  const FittedKinematics fitted = FittedKinematics::from_registration(table, 120.0);
+  ASSERT_TRUE(fitted.has_contact_ml());
+  double medial_m = 0, lateral_m = 0;
+  fitted.contact_ml(0.5, medial_m, lateral_m);
+  const double b = fitted.flexion(0.5).value * 180.0 / M_PI;
+  EXPECT_NEAR(lateral_m, 1e-3 * (21.0 - 0.02 * b), 1e-12);
+  FitDescription description;
+  description.source = "registration_9.csv";
+  const std::pair<const char*, const std::vector<double>*> ml[2] = {
+      {"contact_medial_ml_mm", &*table.contact_medial_ml_mm}, {"contact_lateral_ml_mm", &lateral}};
+  for (const auto& [name, values] : ml)
+    description.extra.emplace_back(name, fit_polynomial(table.flexion_deg, *values, {}, name));
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "jointload_kin_ml.yaml").string();
+  write_fitted_yaml(path, fitted, description);
+  const FittedKinematics read = FittedKinematics::from_fitted_yaml(path);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(read.has_contact_ml());
+  double medial_read = 0, lateral_read = 0;
+  read.contact_ml(0.5, medial_read, lateral_read);
+  EXPECT_NEAR(medial_read, medial_m, 1e-12);
+  EXPECT_NEAR(lateral_read, lateral_m, 1e-12);
+}
+
 TEST(FittedKinematics, FromSubjectAndEditedPolynomials) {
   FittedKinematics k = FittedKinematics::from_subject(read_subject(kData + "subject_9.yaml"));
   EXPECT_EQ(k.max_flexion_deg(), 120.0);
