@@ -392,10 +392,16 @@ void write_sensitivity_outputs(const SensitivityResult& result, const fs::path& 
       tornado.x_label = "Standardised regression coefficient (-)";
       tornado.caption = "SRC of peak " + name + " on each input over " + std::to_string(n) +
                         " samples (R^2 = " + format_number(std::round(r.r_squared * 1000) / 1000) +
-                        "); SRC^2 is the input's share of the variance when R^2 is near 1.";
-      for (const std::size_t j : r.order)
-        tornado.bars.push_back(
-            {result.inputs[j].name, std::min(0.0, r.src[j]), std::max(0.0, r.src[j])});
+                        "), the 12 largest of " + std::to_string(result.inputs.size()) +
+                        " inputs (all in peaks.yaml); SRC^2 is the input's share of the variance "
+                        "when R^2 is near 1.";
+      // The 12 largest (all of them are in peaks.yaml); '_' would read as subscript markup.
+      for (std::size_t k = 0; k < std::min<std::size_t>(12, r.order.size()); ++k) {
+        const std::size_t j = r.order[k];
+        std::string label = result.inputs[j].name;
+        std::replace(label.begin(), label.end(), '_', ' ');
+        tornado.bars.push_back({label, std::min(0.0, r.src[j]), std::max(0.0, r.src[j])});
+      }
       run_report.add_figure(plot::write_figure(tornado, folder / ("tornado_" + name), figure));
     }
   }

@@ -82,6 +82,25 @@ TEST_F(StudyCli, CompareSpmWritesCurveMatrixFieldAndFigures) {
   EXPECT_NE(read_text_file(out("report.md")).find("SPM{t} clusters (RFT)"), std::string::npos);
 }
 
+TEST_F(StudyCli, SensitivityWritesSamplesPeaksFiguresAndReport) {
+  const CommandResult r = run("study sensitivity -o " + quoted_out() +
+                              " --samples 70 --frames 11 --threads 2 --seed 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("70 samples of 60 inputs"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("peak quadriceps_bw"), std::string::npos) << r.out;
+  for (const char* f : {"samples.csv", "peaks.yaml", "sensitivity_bands.png",
+                        "tornado_tf_axial_bw.png", "tornado_quadriceps_bw.png", "report.md"})
+    EXPECT_TRUE(fs::exists(out(f))) << f;
+  EXPECT_EQ(read_csv(out("samples.csv")).rows(), 70u);
+  // Too few samples to rank 60 inputs: one line, exit 1.
+  const std::string few_out = (dir_ / "few").string();
+  const CommandResult few = run("study sensitivity -o '" + few_out + "' --samples 20");
+  EXPECT_EQ(few.status, 1);
+  EXPECT_NE(few.err.find("cannot rank 60 inputs"), std::string::npos) << few.err;
+  EXPECT_EQ(lines(few.err), 1u) << few.err;
+  EXPECT_FALSE(fs::exists(few_out));
+}
+
 TEST_F(StudyCli, CompareWithoutPlotsQuietAndAnotherMetric) {
   const CommandResult r =
       run("study compare -o " + quoted_out() + " --frames 11 --no-plots -q --metric quadriceps_bw");
