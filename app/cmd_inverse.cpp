@@ -20,6 +20,7 @@ struct InverseOptions {
   bool audit = false;
   bool plots = false;
   bool quiet = false;
+  std::string frame = "tibia";
 };
 
 void run(const InverseOptions& o) {
@@ -28,6 +29,7 @@ void run(const InverseOptions& o) {
   lowerlimb::InverseRunOptions options;
   options.frames = o.frames;
   options.audit = o.audit;
+  options.frame = lowerlimb::load_frame_from_text(o.frame, "--frame");
   const lowerlimb::InverseRun result =
       lowerlimb::run_inverse(loaded.subject, loaded.kinematics, options);
   for (const std::string& warning : result.result.warnings)
@@ -68,6 +70,11 @@ void setup(CLI::App& command) {
   command.add_option("--parameters", options->parameters,
                      "parameter YAML deep-merged over the bundled defaults (replaces the "
                      "subject's `parameters:`)");
+  command.add_option(
+      "--frame", options->frame,
+      "also give the femur's force and torque on the tibia in this frame: tibia "
+      "(default: only the standard tibia-axes columns), femur, ground, or jcs (Grood & "
+      "Suntay); columns tf_on_tibia_FRAME_AXIS_N (lowerlimb/load_frames.hpp)");
   command.add_flag("-q,--quiet", options->quiet, "print nothing but warnings and errors");
   command.callback([options] { run(*options); });
 }

@@ -36,7 +36,10 @@
 // |                               |      | flexion(t) is fitted instead of the deep-knee-bend one   |
 // clang-format on
 //
-// The model uses one mobile contact, the average of medial and lateral (Outten 2.1.3).
+// The model uses one mobile contact, the average of medial and lateral (Outten 2.1.3); the
+// medial/lateral compartment split (lowerlimb/compartment_split.hpp) places its two contacts at
+// contact_medial_ml_mm / contact_lateral_ml_mm when the table has both (0 = plateau midpoint,
+// image-frame Tib 3 components like femur_pos_z_mm).
 // Unknown extra columns are ignored. Every error names the file, the line and the column.
 // An OpenSim .mot/.sto file (an IK result through a coordinate map) gives the same table:
 // kinematics_input/opensim_storage.hpp and coordinate_map.hpp.

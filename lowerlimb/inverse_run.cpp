@@ -16,8 +16,15 @@ InverseRun run_inverse(const InverseModel& model, const InverseRunOptions& optio
     times[static_cast<std::size_t>(f)] = static_cast<double>(f) / (options.frames - 1);
   model::RunOptions run_options;
   run_options.body_weight_N = run.body_weight_N;
-  run_options.audit = options.audit;
+  run_options.audit = options.audit || options.frame != LoadFrame::tibia;
   run.result = model::run_frames(model.model, times, run_options);
+  if (options.frame != LoadFrame::tibia) {
+    add_load_frame_columns(run.result, options.frame);
+    if (!options.audit) {
+      run.result.audit_bodies = {};
+      run.result.audit_loads = {};
+    }
+  }
   return run;
 }
 

@@ -13,6 +13,7 @@
 #include "kinematics_input/fitted_kinematics.hpp"
 #include "kinematics_input/subject.hpp"
 #include "lowerlimb/inverse_model.hpp"
+#include "lowerlimb/load_frames.hpp"
 #include "model/run_result.hpp"
 
 namespace jointload::lowerlimb {
@@ -20,6 +21,8 @@ namespace jointload::lowerlimb {
 struct InverseRunOptions {
   int frames = 101;
   bool audit = false;
+  // Other than tibia: the tf force and torque also in that frame (lowerlimb/load_frames.hpp).
+  LoadFrame frame = LoadFrame::tibia;
   std::string model_description;  // empty: the bundled Outten model
 };
 

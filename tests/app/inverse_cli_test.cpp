@@ -69,3 +69,23 @@ TEST(InverseCli, BadSubjectFailsWithOneLineAndNoOutput) {
 }
 
 }  // namespace
+
+TEST(InverseCli, FrameOptionAddsNamedColumnsAndRefusesUnknownFrames) {
+  const fs::path out = unique_temp_path("jointload_inverse_cli_frame");
+  fs::remove_all(out);
+  std::string log;
+  ASSERT_EQ(run_command("inverse -o " + out.string() + " --frames 11 --frame jcs", &log), 0) << log;
+  const jointload::Table loads = jointload::read_csv((out / "loads.csv").string());
+  for (const char* column : {"tf_on_tibia_jcs_e1_N", "tf_on_tibia_jcs_e3_bw",
+                             "tf_torque_on_tibia_jcs_e2_Nm", "tf_medial_bw", "tf_lift_off"})
+    EXPECT_TRUE(loads.has_column(column)) << column;
+  EXPECT_FALSE(fs::exists(out / "audit_bodies.csv"));
+  const std::string summary = jointload::read_text_file((out / "summary.yaml").string());
+  EXPECT_NE(summary.find("tf_on_tibia_jcs_e1_N: {unit: \"N\", frame: \"jcs\""), std::string::npos)
+      << summary;
+  fs::remove_all(out);
+  EXPECT_EQ(run_command("inverse -o " + out.string() + " --frame pelvis", &log), 1);
+  EXPECT_NE(log.find("--frame 'pelvis': expected tibia, femur, ground or jcs"), std::string::npos)
+      << log;
+  EXPECT_FALSE(fs::exists(out / "loads.csv"));
+}
