@@ -42,7 +42,8 @@ void add_common(CLI::App& command, CommonOptions& o, bool threads) {
   command.add_option("-o,--output", o.output, "output folder (created)")->required();
   command
       .add_option("--frames", o.frames,
-                  "time samples per inverse run over t in [0, 1] (default 101)")
+                  "time samples per inverse run over t in [0, 1] (default " +
+                      std::to_string(o.frames) + ")")
       ->check(CLI::Range(2, 100000));
   if (threads)
     command.add_option("--threads", o.threads,
@@ -325,7 +326,7 @@ void setup(CLI::App& command) {
                 "parameter YAML deep-merged over the bundled defaults");
   add_common(*m, *sensitivity, true);
   m->footer(
-      "Default --frames 51. Writes samples.csv, peaks.yaml (peak distributions, standardised\n"
+      "Writes samples.csv, peaks.yaml (peak distributions, standardised\n"
       "regression ranking of the inputs), sensitivity_bands and tornado_* figures and report.md.");
   m->callback([sensitivity] { run_sensitivity(*sensitivity); });
 }
