@@ -74,7 +74,7 @@ void setup(CLI::App& command) {
       "--frame", options->frame,
       "also give the femur's force and torque on the tibia in this frame: tibia "
       "(default: only the standard tibia-axes columns), femur, ground, or jcs (Grood & "
-      "Suntay); columns tf_on_tibia_FRAME_AXIS_N (lowerlimb/load_frames.hpp)");
+      "Suntay); columns tf_on_tibia_FRAME_AXIS_N");
   command.add_flag("-q,--quiet", options->quiet, "print nothing but warnings and errors");
   command.callback([options] { run(*options); });
 }

@@ -316,10 +316,10 @@ void setup(CLI::App& command) {
                 "subject YAML (default: the bundled sample normal subject)");
   m->add_option("--samples", sensitivity->samples, "Monte Carlo samples (default 1000)")
       ->check(CLI::Range(3, 10000000));
-  m->add_option("--distributions", sensitivity->distributions,
-                "input distributions YAML (default data/sensitivity/outten2005_inputs.yaml; "
-                "format in stats/input_distributions.hpp, names and units in "
-                "studies/sensitivity_study.hpp)");
+  m->add_option(
+      "--distributions", sensitivity->distributions,
+      "input distributions YAML (default: the bundled data/sensitivity/outten2005_inputs.yaml, "
+      "whose header describes the format, the input names and their units)");
   m->add_option("--seed", sensitivity->seed,
                 "random seed (default 1); same result for any --threads");
   m->add_option("--parameters", sensitivity->parameters,

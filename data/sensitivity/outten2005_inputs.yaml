@@ -10,7 +10,14 @@
 #   patellar ligament angle and patellar tilt: 3 deg sd (van Eijden 1985 scatter);
 #   segment masses 10 % sd, mass centres 10 mm sd, patellar ligament length 3 mm sd, quadriceps
 #   line 1 deg sd.
-# Format: stats/input_distributions.hpp.
+# Format (stats/input_distributions.hpp): a list of {name, units, distribution: normal (mean, sd)
+# | truncated_normal (mean, sd, low, high) | uniform (low, high) | lognormal (mean, sd)}.
+# A NAME is a registration column (patella_tilt_deg, contact_medial_ap_mm ...: the sample is added
+# to that channel at every flexion, units deg or mm as the column) or a parameter path of
+# data/parameters/outten2005.yaml (keys joined by '.', a trailing list index:
+# ligaments.LCL.femoral_m.0). UNITS say how the sample x acts on a parameter: mm adds x / 1000 to a
+# metre value; percent multiplies by 1 + x / 100, except on extension_ratio, where it adds x
+# percentage points of reference strain; deg (or the parameter's own unit) adds x.
 inputs:
   - {name: ligaments.MCL_anterior.femoral_m.0, units: mm, distribution: normal, mean: 0, sd: 2}
   - {name: ligaments.MCL_anterior.femoral_m.1, units: mm, distribution: normal, mean: 0, sd: 2}

@@ -207,7 +207,7 @@ TEST_F(HardeningCli, OutOfMemoryIsOneLineNamingTheFile) {
 
 TEST_F(HardeningCli, EveryCommandSpellsOutputAndQuietAlikeAndNamesFormats) {
   for (const char* command : {"inverse", "fit", "fit-surface", "forward", "stats", "study compare",
-                              "study rollback", "study sample"}) {
+                              "study rollback", "study sample", "study sensitivity"}) {
     const CommandResult r = run(std::string(command) + " --help");
     ASSERT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("-o,--output"), std::string::npos) << command << "\n" << r.out;
