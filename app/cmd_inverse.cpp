@@ -7,6 +7,7 @@
 #include "app/command.hpp"
 #include "common/output.hpp"
 #include "common/output_folder.hpp"
+#include "lowerlimb/compartment_split.hpp"
 #include "lowerlimb/inverse_run.hpp"
 #include "report/plausibility.hpp"
 #include "studies/sample_study.hpp"
@@ -23,6 +24,7 @@ struct InverseOptions {
   bool plots = false;
   bool quiet = false;
   bool strict = false;
+  std::string frame = "tibia";
 };
 
 void run(const InverseOptions& o) {
@@ -34,6 +36,7 @@ void run(const InverseOptions& o) {
   lowerlimb::InverseRunOptions options;
   options.frames = o.frames;
   options.audit = o.audit;
+  options.frame = lowerlimb::load_frame_from_text(o.frame, "--frame");
   const lowerlimb::InverseRun result =
       lowerlimb::run_inverse(loaded.subject, loaded.kinematics, options);
   // One line per kind of doubt; --strict makes the first an error (report/plausibility.hpp).
@@ -56,6 +59,9 @@ void run(const InverseOptions& o) {
   studies::write_sample_outputs(study, out, output);
   out.commit();
   if (o.quiet) return;
+  // Lift-off is a result of the two-point split, not a failure: a note once the set is written.
+  for (const std::string& note : lowerlimb::lift_off_warnings(result.result, "flexion_deg"))
+    std::cerr << "jointload: note: " << note << '\n';
   std::cout << "jointload inverse: " << loaded.subject.name << ", " << result.result.frames
             << " frames -> " << o.output << '\n';
 }
@@ -79,6 +85,11 @@ void setup(CLI::App& command) {
   command.add_option("--parameters", options->parameters,
                      "parameter YAML deep-merged over the bundled defaults (replaces the "
                      "subject's `parameters:`)");
+  command.add_option(
+      "--frame", options->frame,
+      "also give the femur's force and torque on the tibia in this frame: tibia "
+      "(default: only the standard tibia-axes columns), femur, ground, or jcs (Grood & "
+      "Suntay); columns tf_on_tibia_FRAME_AXIS_N");
   command.add_flag("-q,--quiet", options->quiet, "print nothing but warnings and errors");
   command.add_flag("--strict", options->strict,
                    "make warnings errors: flexion outside the fitted range, loads beyond 20 BW, "
