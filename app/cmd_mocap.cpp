@@ -25,12 +25,8 @@
 namespace jointload::app {
 namespace {
 
-// `value` with `digits` significant digits (messages and the terminal summary).
-std::string digits(double value, int significant) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*g", significant, value);
-  return buffer;
-}
+// `value` with `significant` digits (messages and the terminal summary).
+std::string digits(double value, int significant) { return format_significant(value, significant); }
 
 struct MocapOptions {
   std::string trial, grf, subject, output, measured, parameters, flexors;

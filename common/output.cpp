@@ -144,6 +144,19 @@ std::string format_number(double value) {
   return std::string(buffer, result.ptr);
 }
 
+std::string format_significant(double value, int digits) {
+  if (value == 0.0) return "0";
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
+  return buffer;
+}
+
+std::string format_fixed(double value, int decimals, bool sign) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof(buffer), sign ? "%+.*f" : "%.*f", decimals, value);
+  return buffer;
+}
+
 namespace {
 
 std::string non_finite_text(double value) {

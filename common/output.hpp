@@ -50,6 +50,11 @@ struct NumericTable {
 };
 
 std::string format_number(double value);
+// `value` with `digits` significant digits (printf %.*g; zero, also -0, as "0"): for messages,
+// captions and reports, never for result files (those keep format_number's full precision).
+std::string format_significant(double value, int digits);
+// `value` with `decimals` decimals (printf %.*f), with a leading '+' when `sign` (report tables).
+std::string format_fixed(double value, int decimals, bool sign = false);
 
 void write_csv(const std::filesystem::path& path, const NumericTable& table);
 

@@ -10,11 +10,7 @@
 namespace jointload::kin {
 namespace {
 
-std::string fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
+std::string fixed(double value, int decimals) { return format_fixed(value, decimals); }
 
 std::string general(double value) {
   char buffer[64];

@@ -14,12 +14,8 @@
 namespace jointload::lowerlimb {
 namespace {
 
-// `value` with `digits` significant digits (messages and the terminal summary).
-std::string digits(double value, int significant) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*g", significant, value);
-  return buffer;
-}
+// `value` with `significant` digits (messages and the terminal summary).
+std::string digits(double value, int significant) { return format_significant(value, significant); }
 
 using Eigen::Vector3d;
 

@@ -4,14 +4,14 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/output.hpp"
+
 namespace jointload::plot {
 
 namespace {
 
 std::string number(double value, int significant = 3) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", significant, value);
-  return buffer;
+  return format_significant(value, significant);
 }
 
 std::string p_text(double p) { return p < 0.001 ? "p < 0.001" : "p = " + number(p, 2); }

@@ -27,13 +27,6 @@ std::string table_cell(const std::string& text) {
   return cell;
 }
 
-std::string format_significant(double value, int digits) {
-  if (value == 0.0) return "0";
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-  return buffer;
-}
-
 // Link target for a file written into (or near) the report folder.
 std::string link_to(const std::filesystem::path& file, const std::filesystem::path& folder) {
   std::error_code error;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/output.hpp"
 #include "common/output_folder.hpp"
 #include "common/parallel.hpp"
 #include "common/progress.hpp"
@@ -39,9 +40,7 @@ std::string mm_text(double value) {
 }
 
 std::string fixed(double value, int decimals, bool sign = false) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), sign ? "%+.*f" : "%.*f", decimals, value);
-  return buffer;
+  return format_fixed(value, decimals, sign);
 }
 
 // Mean fitted contact AP (mm) at a flexion angle (deg).
