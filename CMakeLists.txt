@@ -97,11 +97,12 @@ jointload_library(kane USES common EXTERNAL Eigen3::Eigen)
 jointload_library(forces USES common numerics EXTERNAL Eigen3::Eigen Ceres::ceres fcl)
 jointload_library(kinematics_input USES common numerics EXTERNAL Ceres::ceres yaml-cpp)
 jointload_library(model USES common kane forces numerics)
+jointload_library(dynamics USES common kane forces numerics EXTERNAL Eigen3::Eigen Ceres::ceres)
 jointload_library(lowerlimb USES common kane model kinematics_input numerics EXTERNAL Boost::boost)
 jointload_library(report USES common plot stats model kinematics_input lowerlimb
                   EXTERNAL PkgConfig::NETTLE)
 jointload_library(studies USES common stats plot report model kinematics_input lowerlimb)
-set(JOINTLOAD_LAYERS "${JOINTLOAD_LAYERS};app=common numerics stats plot report kane forces model kinematics_input lowerlimb studies")
+set(JOINTLOAD_LAYERS "${JOINTLOAD_LAYERS};app=common numerics stats plot report kane forces dynamics model kinematics_input lowerlimb studies")
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(jointload ${app_sources})
@@ -115,7 +116,7 @@ if(JOINTLOAD_BUILD_TESTS)
   # tests/<folder>/*.cpp -> test_<folder>, linked with jointload_<folder> only (and, through it,
   # what that library uses); tests/app drives the jointload binary and may read its outputs with
   # any library.
-  foreach(folder common numerics stats plot kane forces model kinematics_input lowerlimb report studies
+  foreach(folder common numerics stats plot kane forces dynamics model kinematics_input lowerlimb report studies
                  app)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
     if(test_sources)
@@ -134,6 +135,13 @@ if(JOINTLOAD_BUILD_TESTS)
                            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     endif()
   endforeach()
+  # Simbody (Debian libsimbody-dev) is an independent engine for the forward-dynamics checks only;
+  # without it those tests are skipped (GTEST_SKIP), never weakened.
+  find_package(Simbody QUIET)
+  if(Simbody_FOUND AND TARGET test_dynamics)
+    target_link_libraries(test_dynamics PRIVATE ${Simbody_LIBRARIES})
+    target_compile_definitions(test_dynamics PRIVATE JOINTLOAD_HAVE_SIMBODY=1)
+  endif()
   # Each folder's (and its tests') includes against the USES lists above.
   string(REPLACE ";" "\n" layer_lines "${JOINTLOAD_LAYERS}")
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/layers.txt "${layer_lines}\n")

@@ -1,0 +1,248 @@
+#pragma once
+// Kane's equations of a dynamics::ForwardModel (conventions: dynamics/forward_model.hpp),
+// templated on the scalar so that ceres::Jet gives the exact Jacobians Newton needs.
+//
+//   kane_residual: R(q, qd, qdd, lambda, t) = (M qdd - f - G^T lambda ; Phi(q)) = -(F_r + F*_r ;
+//   -Phi) body_kinematics: every body's p, v, a of G and R, w, alpha (N components) from (q, qd,
+//   qdd)
+// The partial velocities v_r(G), w_r(B) are the velocities of the motion qd = e_r (u = qdot, the
+// velocity is linear in qd with no remainder: the joints are scleronomic), so they come out of
+// the same recursion, exact, with no symbolic derivation.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cmath>
+
+#include "dynamics/forward_model.hpp"
+
+namespace jointload::dynamics {
+
+template <typename T>
+using Vec3 = Eigen::Matrix<T, 3, 1>;
+template <typename T>
+using Mat3 = Eigen::Matrix<T, 3, 3>;
+
+template <typename T>
+struct BodyKinematics {
+  Vec3<T> position, velocity, acceleration;  // of G
+  Mat3<T> rotation;                          // R_NB
+  Vec3<T> angular_velocity, angular_acceleration;
+};
+
+template <typename T>
+using Kinematics = std::array<BodyKinematics<T>, kMaxBodies>;
+
+namespace detail {
+
+template <typename T>
+Mat3<T> axis_angle(const Vector3& k, const T& angle) {
+  Mat3<T> skew;
+  skew << T(0), T(-k.z()), T(k.y()), T(k.z()), T(0), T(-k.x()), T(-k.y()), T(k.x()), T(0);
+  using std::cos;
+  using std::sin;
+  return Mat3<T>::Identity() + sin(angle) * skew + (T(1) - cos(angle)) * (skew * skew);
+}
+
+// The joint's relative motion in J: rotation R_JB, w and alpha of B in J, translation d and its
+// first two derivatives in J (all J components).
+template <typename T>
+struct JointMotion {
+  Mat3<T> rotation = Mat3<T>::Identity();
+  Vec3<T> w = Vec3<T>::Zero(), alpha = Vec3<T>::Zero();
+  Vec3<T> d = Vec3<T>::Zero(), d_dot = Vec3<T>::Zero(), d_ddot = Vec3<T>::Zero();
+};
+
+template <typename T, class Q, class QD, class QDD>
+JointMotion<T> joint_motion(const Joint& joint, const Q& q, const QD& qd, const QDD& qdd) {
+  JointMotion<T> m;
+  const int i = joint.first_coordinate;
+  switch (joint.kind) {
+    case JointKind::Revolute:
+      m.rotation = axis_angle<T>(joint.axis, q[i]);
+      m.w = joint.axis.cast<T>() * qd[i];
+      m.alpha = joint.axis.cast<T>() * qdd[i];
+      break;
+    case JointKind::Prismatic:
+      m.d = joint.axis.cast<T>() * q[i];
+      m.d_dot = joint.axis.cast<T>() * qd[i];
+      m.d_ddot = joint.axis.cast<T>() * qdd[i];
+      break;
+    case JointKind::Free:
+      for (int k = 0; k < 3; ++k) {
+        m.d[k] = q[i + k];
+        m.d_dot[k] = qd[i + k];
+        m.d_ddot[k] = qdd[i + k];
+      }
+      [[fallthrough]];
+    case JointKind::Spherical: {
+      const int a = joint.kind == JointKind::Free ? i + 3 : i;
+      const Vec3<T> angles(q[a], q[a + 1], q[a + 2]);
+      const Vec3<T> rates(qd[a], qd[a + 1], qd[a + 2]);
+      const Vec3<T> accelerations(qdd[a], qdd[a + 1], qdd[a + 2]);
+      const kane::RotationMotion<T> r =
+          kane::rotation_motion(joint.sequence, angles, rates, accelerations);
+      m.rotation = r.rotation;
+      m.w = r.angular_velocity;
+      m.alpha = r.angular_acceleration;
+      break;
+    }
+  }
+  return m;
+}
+
+}  // namespace detail
+
+// Kinematics of every body from (q, qd, qdd) (any Eigen vectors of scalar T, model's size).
+template <typename T, class Q, class QD, class QDD>
+void body_kinematics(const ForwardModel& model, const Q& q, const QD& qd, const QDD& qdd,
+                     Kinematics<T>& out) {
+  for (const Joint& joint : model.joints()) {
+    Mat3<T> r_p = Mat3<T>::Identity();
+    Vec3<T> p_p = Vec3<T>::Zero(), v_p = Vec3<T>::Zero(), a_p = Vec3<T>::Zero();
+    Vec3<T> w_p = Vec3<T>::Zero(), alpha_p = Vec3<T>::Zero();
+    if (joint.parent != kGround) {
+      const BodyKinematics<T>& parent = out[joint.parent.index];
+      r_p = parent.rotation;
+      p_p = parent.position;
+      v_p = parent.velocity;
+      a_p = parent.acceleration;
+      w_p = parent.angular_velocity;
+      alpha_p = parent.angular_acceleration;
+    }
+    const detail::JointMotion<T> m = detail::joint_motion<T>(joint, q, qd, qdd);
+    const Mat3<T> r_nj = r_p * joint.parent_orientation.cast<T>();
+    // Joint point D = J's origin + d, d fixed in J except for its own rate.
+    const Vec3<T> r_od = r_p * joint.parent_offset.cast<T>() + r_nj * m.d;
+    const Vec3<T> d_rate = r_nj * m.d_dot;
+    const Vec3<T> p_d = p_p + r_od;
+    const Vec3<T> v_d = v_p + w_p.cross(r_od) + d_rate;
+    const Vec3<T> a_d = a_p + alpha_p.cross(r_od) + w_p.cross(w_p.cross(r_od)) +
+                        T(2) * w_p.cross(d_rate) + r_nj * m.d_ddot;
+    BodyKinematics<T>& b = out[joint.child.index];
+    b.rotation = r_nj * m.rotation;
+    const Vec3<T> w_rel = r_nj * m.w;
+    b.angular_velocity = w_p + w_rel;
+    b.angular_acceleration = alpha_p + r_nj * m.alpha + w_p.cross(w_rel);
+    const Vec3<T> c = b.rotation * joint.child_offset.cast<T>();  // G to D, fixed in B
+    b.position = p_d - c;
+    b.velocity = v_d - b.angular_velocity.cross(c);
+    b.acceleration = a_d - b.angular_acceleration.cross(c) -
+                     b.angular_velocity.cross(b.angular_velocity.cross(c));
+  }
+}
+
+// Position (N) of a model point.
+template <typename T>
+Vec3<T> point_position(const ForwardModel& model, const Kinematics<T>& k, PointId id) {
+  const ForwardPoint& p = model.point(id);
+  if (p.body == kGround) return p.position.cast<T>();
+  const BodyKinematics<T>& b = k[p.body.index];
+  return b.position + b.rotation * p.position.cast<T>();
+}
+template <typename T>
+Vec3<T> point_velocity(const ForwardModel& model, const Kinematics<T>& k, PointId id) {
+  const ForwardPoint& p = model.point(id);
+  if (p.body == kGround) return Vec3<T>::Zero();
+  const BodyKinematics<T>& b = k[p.body.index];
+  return b.velocity + b.angular_velocity.cross(b.rotation * p.position.cast<T>());
+}
+
+// Phi of one constraint and its unit direction n (the multiplier's force direction).
+template <typename T>
+T constraint_value(const ForwardModel& model, const Kinematics<T>& k, const Constraint& c,
+                   Vec3<T>& direction) {
+  const Vec3<T> p = point_position(model, k, c.point);
+  if (c.kind == ConstraintKind::PointOnPlane) {
+    direction = c.normal.cast<T>();
+    return direction.dot(p - c.centre.cast<T>());
+  }
+  const Vec3<T> r = p - c.centre.cast<T>();
+  const T length = r.norm();
+  direction = r / length;
+  return length - T(c.radius);
+}
+
+// Resultant applied force and moment about G on every body: gravity, springs, known loads,
+// constraint forces lambda n (multipliers in the model's constraint order).
+template <typename T, class L>
+void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& lambda, double t,
+                   std::array<Vec3<T>, kMaxBodies>& force,
+                   std::array<Vec3<T>, kMaxBodies>& moment) {
+  const int nb = model.body_count();
+  for (int b = 0; b < nb; ++b) {
+    force[b] = model.bodies()[b].mass * model.gravity().cast<T>();
+    moment[b].setZero();
+  }
+  const auto add_force = [&](PointId at, const Vec3<T>& f) {
+    const BodyId body = model.point(at).body;
+    if (body == kGround) return;
+    force[body.index] += f;
+    moment[body.index] += (point_position(model, k, at) - k[body.index].position).cross(f);
+  };
+  for (const PointSpring& s : model.springs()) {
+    const Vec3<T> pa = point_position(model, k, s.a), pb = point_position(model, k, s.b);
+    const Vec3<T> d = pb - pa;
+    const T length = d.norm();
+    const Vec3<T> e = d / length;
+    const T rate = e.dot(point_velocity(model, k, s.b) - point_velocity(model, k, s.a));
+    const T tension = forces::spring_tension(s.law, length, rate).tension;
+    add_force(s.a, tension * e);
+    add_force(s.b, -tension * e);
+  }
+  for (const KnownLoad& l : model.known_loads()) {
+    const Vec3<T> value = l.value(t).template cast<T>();
+    if (l.is_torque) {
+      if (l.body != kGround) moment[l.body.index] += value;
+    } else {
+      add_force(l.point, value);
+    }
+  }
+  for (int c = 0; c < model.constraint_count(); ++c) {
+    Vec3<T> n;
+    constraint_value(model, k, model.constraints()[c], n);
+    add_force(model.constraints()[c].point, T(lambda[c]) * n);
+  }
+}
+
+// R = (M qdd - f - G^T lambda ; Phi): n + m rows into r (an Eigen vector of scalar T).
+template <typename T, class V, class L, class R>
+void kane_residual(const ForwardModel& model, const V& q, const V& qd, const V& qdd,
+                   const L& lambda, double t, R& r) {
+  const int n = model.coordinate_count();
+  const int nb = model.body_count();
+  Kinematics<T> k;
+  body_kinematics<T>(model, q, qd, qdd, k);
+  std::array<Vec3<T>, kMaxBodies> force, moment;
+  applied_loads<T>(model, k, lambda, t, force, moment);
+  for (int b = 0; b < nb; ++b) {  // add R* = -m a, T* = -(I alpha + w x I w)
+    const ForwardBody& body = model.bodies()[b];
+    const Mat3<T> inertia =
+        k[b].rotation * body.central_inertia.cast<T>() * k[b].rotation.transpose();
+    const Vec3<T>& w = k[b].angular_velocity;
+    force[b] -= body.mass * k[b].acceleration;
+    moment[b] -= inertia * k[b].angular_acceleration + w.cross(inertia * w);
+  }
+  // Partial velocities: the motion qd = e_r at rest (value part of a Jet is what matters; the
+  // derivative of the partial velocity with respect to q comes along when T is a Jet).
+  Eigen::Matrix<T, Eigen::Dynamic, 1, 0, kMaxCoordinates, 1> unit(n), zero(n);
+  zero.setZero();
+  Kinematics<T> partial;
+  for (int s = 0; s < n; ++s) {
+    unit.setZero();
+    unit[s] = T(1);
+    body_kinematics<T>(model, q, unit, zero, partial);
+    T sum(0);
+    for (int b = 0; b < nb; ++b)
+      sum += partial[b].velocity.dot(force[b]) + partial[b].angular_velocity.dot(moment[b]);
+    r[s] = -sum;
+  }
+  for (const CoordinateSpring& s : model.coordinate_springs())
+    r[s.coordinate] += s.stiffness * (q[s.coordinate] - s.rest) + s.damping * qd[s.coordinate];
+  for (int c = 0; c < model.constraint_count(); ++c) {
+    Vec3<T> unused;
+    r[n + c] = constraint_value(model, k, model.constraints()[c], unused);
+  }
+}
+
+}  // namespace jointload::dynamics

@@ -1,0 +1,33 @@
+#pragma once
+// Double-valued views of a dynamics::ForwardModel's equations (dynamics/equations.hpp):
+// M(q), f(q, qd, t), G(q) = dPhi/dq, accelerations of the index-1 system, energies.
+#include <Eigen/Dense>
+
+#include "dynamics/forward_model.hpp"
+
+namespace jointload::dynamics {
+
+// M(q): n x n, symmetric positive definite for a proper model [kg, kg m, kg m^2].
+Eigen::MatrixXd mass_matrix(const ForwardModel& model, const Eigen::VectorXd& q);
+// f(q, qd, t) of M qdd = f + G^T lambda: applied generalized forces minus velocity products.
+Eigen::VectorXd forcing(const ForwardModel& model, const Eigen::VectorXd& q,
+                        const Eigen::VectorXd& qd, double t);
+// G(q) = dPhi/dq (m x n); row c is n_c . v_r(P_c).
+Eigen::MatrixXd constraint_jacobian(const ForwardModel& model, const Eigen::VectorXd& q);
+// Phi(q).
+Eigen::VectorXd constraint_values(const ForwardModel& model, const Eigen::VectorXd& q);
+
+// qdd and lambda from [M -G^T; G 0] (qdd; lambda) = (f; -Gdot qd): the index-1 form, used to
+// start an index-3 integration with consistent accelerations and in checks.
+void accelerations(const ForwardModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                   double t, Eigen::VectorXd& qdd, Eigen::VectorXd& lambda);
+
+struct Energy {
+  double kinetic = 0.0;  // sum m v^2/2 + w.I w/2 [J]
+  double gravity = 0.0;  // -sum m g.p_G [J]
+  double elastic = 0.0;  // point springs and coordinate springs [J]
+  double total() const { return kinetic + gravity + elastic; }
+};
+Energy energy(const ForwardModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+
+}  // namespace jointload::dynamics

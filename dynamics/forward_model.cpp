@@ -1,0 +1,111 @@
+#include "dynamics/forward_model.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace jointload::dynamics {
+
+int coordinate_count(JointKind kind) {
+  switch (kind) {
+    case JointKind::Revolute:
+    case JointKind::Prismatic:
+      return 1;
+    case JointKind::Spherical:
+      return 3;
+    case JointKind::Free:
+      return 6;
+  }
+  return 0;
+}
+
+BodyId ForwardModel::add_body(std::string name, double mass, const Matrix3& central_inertia) {
+  if (!(mass > 0.0) || !std::isfinite(mass))
+    throw std::invalid_argument("dynamics: body '" + name + "': mass must be positive");
+  if (body_count() >= kMaxBodies)
+    throw std::invalid_argument("dynamics: body '" + name + "': more than " +
+                                std::to_string(kMaxBodies) + " bodies");
+  const BodyId id{body_count()};
+  bodies_.push_back({name, mass, central_inertia, -1});
+  mass_centres_.push_back(PointId{static_cast<int>(points_.size())});
+  points_.push_back({name + ".G", id, Vector3::Zero()});
+  return id;
+}
+
+PointId ForwardModel::add_point(std::string name, BodyId body, const Vector3& position) {
+  if (body != kGround && (body.index < 0 || body.index >= body_count()))
+    throw std::invalid_argument("dynamics: point '" + name + "': unknown body");
+  points_.push_back({std::move(name), body, position});
+  return PointId{static_cast<int>(points_.size()) - 1};
+}
+
+void ForwardModel::check_point(PointId id, const std::string& what) const {
+  if (id.index < 0 || id.index >= static_cast<int>(points_.size()))
+    throw std::invalid_argument("dynamics: " + what + ": unknown point");
+}
+
+int ForwardModel::add_joint(Joint joint) {
+  const std::string what = "joint '" + joint.name + "'";
+  if (joint.child.index < 0 || joint.child.index >= body_count())
+    throw std::invalid_argument("dynamics: " + what + ": unknown child body");
+  if (bodies_[joint.child.index].joint >= 0)
+    throw std::invalid_argument("dynamics: " + what + ": the child already has a joint");
+  if (joint.parent != kGround &&
+      (joint.parent.index < 0 || joint.parent.index >= body_count() ||
+       bodies_[joint.parent.index].joint < 0 || joint.parent == joint.child))
+    throw std::invalid_argument("dynamics: " + what +
+                                ": the parent must be ground or a jointed body");
+  if (joint.kind == JointKind::Revolute || joint.kind == JointKind::Prismatic) {
+    if (!(joint.axis.norm() > 0.0))
+      throw std::invalid_argument("dynamics: " + what + ": zero axis");
+    joint.axis.normalize();
+  }
+  if (coordinate_count_ + dynamics::coordinate_count(joint.kind) > kMaxCoordinates)
+    throw std::invalid_argument("dynamics: " + what + ": too many coordinates");
+  joint.first_coordinate = coordinate_count_;
+  coordinate_count_ += dynamics::coordinate_count(joint.kind);
+  bodies_[joint.child.index].joint = static_cast<int>(joints_.size());
+  joints_.push_back(std::move(joint));
+  return joints_.back().first_coordinate;
+}
+
+void ForwardModel::add_spring(PointSpring spring) {
+  check_point(spring.a, "spring '" + spring.name + "'");
+  check_point(spring.b, "spring '" + spring.name + "'");
+  springs_.push_back(std::move(spring));
+}
+
+void ForwardModel::add_coordinate_spring(CoordinateSpring spring) {
+  if (spring.coordinate < 0 || spring.coordinate >= coordinate_count_)
+    throw std::invalid_argument("dynamics: coordinate spring '" + spring.name +
+                                "': unknown coordinate");
+  coordinate_springs_.push_back(std::move(spring));
+}
+
+void ForwardModel::add_known_load(KnownLoad load) {
+  if (!load.value) throw std::invalid_argument("dynamics: load '" + load.name + "': no value");
+  if (!load.is_torque) check_point(load.point, "load '" + load.name + "'");
+  known_loads_.push_back(std::move(load));
+}
+
+int ForwardModel::add_constraint(Constraint constraint) {
+  const std::string what = "constraint '" + constraint.name + "'";
+  check_point(constraint.point, what);
+  if (point(constraint.point).body == kGround)
+    throw std::invalid_argument("dynamics: " + what + ": the point must be on a moving body");
+  if (constraint.kind == ConstraintKind::PointOnPlane) {
+    if (!(constraint.normal.norm() > 0.0))
+      throw std::invalid_argument("dynamics: " + what + ": zero normal");
+    constraint.normal.normalize();
+  } else if (!(constraint.radius > 0.0)) {
+    throw std::invalid_argument("dynamics: " + what + ": radius must be positive");
+  }
+  constraints_.push_back(std::move(constraint));
+  return constraint_count() - 1;
+}
+
+void ForwardModel::check_complete() const {
+  for (const ForwardBody& b : bodies_)
+    if (b.joint < 0) throw std::invalid_argument("dynamics: body '" + b.name + "' has no joint");
+}
+
+}  // namespace jointload::dynamics

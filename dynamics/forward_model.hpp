@@ -1,0 +1,160 @@
+#pragma once
+// dynamics::ForwardModel — a rigid multibody system whose motion is a function of generalized
+// coordinates q, for forward dynamics by Kane's method (kane/kane.hpp gives the method and the
+// notation; this file adds the kinematic map and the constraints).
+//
+// Kinematic map. Bodies form a tree of joints, each joint declared after its parent's: joint j
+// connects parent P (ground or an earlier body) to child B. With the joint frame J fixed in P at
+// `parent_offset` (from P's mass centre, P axes; ground: from N's origin) and turned by the
+// constant `parent_orientation` (J components -> P components), the joint's coordinates give
+//   Revolute (1 q):   R_JB = rotation about `axis` (J components) by q [rad], no translation
+//   Prismatic (1 q):  R_JB = I, translation q `axis` [m]
+//   Spherical (3 q):  R_JB = kane::rotation_matrix(sequence, q) (Euler angles: singular where the
+//                     sequence is, e.g. theta = 0 for z-x-z; pick a sequence away from the motion)
+//   Free (6 q):       translation (q1, q2, q3) in J components [m], then R_JB from (q4, q5, q6)
+// and the child's pose R_NB = R_NP R_PJ R_JB, p_G = p_J + R_NJ d - R_NB c, where d is the
+// translation and c = `child_offset` the joint point from B's mass centre in B axes.
+//
+// Generalized speeds: u = qdot (so the partial velocity of point Q is v_r(Q) = d p_Q / d q_r).
+// Kane's equations F_r + F*_r = 0 for these real speeds read M(q) qdd = f(q, qd, t) + G(q)^T
+// lambda:
+//   M_rs = sum_B m v_r(G).v_s(G) + w_r(B).I w_s(B),
+//   f_r  = sum_B v_r(G).(F_B - m a_G,bias) + w_r(B).(T_B - I alpha_bias - w x I w),
+// "bias" = the acceleration with qdd = 0; F_B, T_B the applied loads (gravity at G, springs,
+// known forces and torques, coordinate spring-dampers); G the constraint directions below.
+//
+// Holonomic constraints (rows of Phi(q) = 0), each with a multiplier lambda that is the magnitude
+// of a workless constraint force lambda n at the constrained point (positive along n, on the
+// constrained body, equal and opposite on the other one): its generalized force lambda n.v_r(P)
+// equals lambda dPhi/dq_r, so G = dPhi/dq and lambda is a force [N] with a meaning.
+//   PointOnPlane:  n.(p_P - c) = 0, n the plane normal (ground), c a point of the plane
+//   PointOnSphere: |p_P - c| - radius = 0, n = (p_P - c)/|p_P - c|
+// Frames and units as kane/model.hpp: SI, vectors in N components unless said.
+//
+// Model-building mistakes throw std::invalid_argument naming the declaration.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "forces/spring.hpp"
+#include "kane/dimensions.hpp"
+#include "kane/model.hpp"
+#include "kane/rotation.hpp"
+
+namespace jointload::dynamics {
+
+using kane::BodyId;
+using kane::kGround;
+using kane::Matrix3;
+using kane::PointId;
+using kane::Vector3;
+
+inline constexpr int kMaxCoordinates = 24;
+inline constexpr int kMaxBodies = 8;  // moving bodies
+
+enum class JointKind { Revolute, Prismatic, Spherical, Free };
+int coordinate_count(JointKind kind);
+
+struct Joint {
+  std::string name;
+  JointKind kind = JointKind::Revolute;
+  BodyId parent = kGround;
+  BodyId child;
+  Vector3 parent_offset = Vector3::Zero();
+  Matrix3 parent_orientation = Matrix3::Identity();
+  Vector3 child_offset = Vector3::Zero();
+  Vector3 axis = Vector3::UnitZ();  // Revolute, Prismatic (unit, J components)
+  kane::RotationSequence sequence = kane::RotationSequence::BodyXYZ;  // Spherical, Free
+  int first_coordinate = 0;
+};
+
+struct ForwardBody {
+  std::string name;
+  double mass = 0.0;                          // [kg]
+  Matrix3 central_inertia = Matrix3::Zero();  // about G, body axes [kg m^2]
+  int joint = -1;                             // the joint that moves it
+};
+
+struct ForwardPoint {
+  std::string name;
+  BodyId body = kGround;
+  Vector3 position = Vector3::Zero();  // from G in body axes; ground: from N's origin
+};
+
+// Linear spring(-damper) between two points (forces/spring.hpp: tension pulls them together).
+struct PointSpring {
+  std::string name;
+  PointId a, b;
+  forces::LinearSpring law;
+};
+
+// Q_r = -k (q_r - q0) - c qdot_r on one coordinate (a torsional or axial spring-damper).
+struct CoordinateSpring {
+  std::string name;
+  int coordinate = 0;
+  double stiffness = 0.0, rest = 0.0, damping = 0.0;
+};
+
+// A known force (at a point) or torque (on a body) given as a function of time, N components.
+struct KnownLoad {
+  std::string name;
+  bool is_torque = false;
+  PointId point;  // force
+  BodyId body;    // torque
+  std::function<Vector3(double)> value;
+};
+
+enum class ConstraintKind { PointOnPlane, PointOnSphere };
+struct Constraint {
+  std::string name;
+  ConstraintKind kind = ConstraintKind::PointOnPlane;
+  PointId point;                      // on a moving body
+  Vector3 centre = Vector3::Zero();   // plane point or sphere centre, ground
+  Vector3 normal = Vector3::UnitY();  // plane normal (unit), ground
+  double radius = 0.0;                // sphere
+};
+
+class ForwardModel {
+ public:
+  BodyId add_body(std::string name, double mass, const Matrix3& central_inertia);
+  PointId add_point(std::string name, BodyId body, const Vector3& position);
+  PointId mass_centre(BodyId body) const { return mass_centres_.at(body.index); }
+  // One joint per body, parent declared (and jointed) before child. Returns the first coordinate.
+  int add_joint(Joint joint);
+  void set_gravity(const Vector3& gravity) { gravity_ = gravity; }
+  void add_spring(PointSpring spring);
+  void add_coordinate_spring(CoordinateSpring spring);
+  void add_known_load(KnownLoad load);
+  int add_constraint(Constraint constraint);  // returns its multiplier index
+
+  int body_count() const { return static_cast<int>(bodies_.size()); }
+  int coordinate_count() const { return coordinate_count_; }
+  int constraint_count() const { return static_cast<int>(constraints_.size()); }
+  const ForwardBody& body(BodyId id) const { return bodies_.at(id.index); }
+  const ForwardPoint& point(PointId id) const { return points_.at(id.index); }
+  const std::vector<ForwardBody>& bodies() const { return bodies_; }
+  const std::vector<ForwardPoint>& points() const { return points_; }
+  const std::vector<Joint>& joints() const { return joints_; }
+  const std::vector<PointSpring>& springs() const { return springs_; }
+  const std::vector<CoordinateSpring>& coordinate_springs() const { return coordinate_springs_; }
+  const std::vector<KnownLoad>& known_loads() const { return known_loads_; }
+  const std::vector<Constraint>& constraints() const { return constraints_; }
+  const Vector3& gravity() const { return gravity_; }
+  // Throws std::invalid_argument unless every body has a joint.
+  void check_complete() const;
+
+ private:
+  void check_point(PointId id, const std::string& what) const;
+  std::vector<ForwardBody> bodies_;
+  std::vector<PointId> mass_centres_;
+  std::vector<ForwardPoint> points_;
+  std::vector<Joint> joints_;
+  std::vector<PointSpring> springs_;
+  std::vector<CoordinateSpring> coordinate_springs_;
+  std::vector<KnownLoad> known_loads_;
+  std::vector<Constraint> constraints_;
+  Vector3 gravity_ = Vector3::Zero();
+  int coordinate_count_ = 0;
+};
+
+}  // namespace jointload::dynamics

@@ -1,0 +1,59 @@
+#pragma once
+// A dynamics::ForwardModel as a System of numerics/newmark.hpp (and
+// numerics/generalized_alpha.hpp): N coordinates, M constraint multipliers, the residual (M qdd - f
+// - G^T lambda ; Phi(q)) of dynamics/equations.hpp with its exact Jacobian by ceres::Jet.
+//
+// Constraints are kept at position level (index 3), solved with the motion at every step, as
+// Engin & Moeinzadeh did. The constraint rows get a residual scale far below their rounding floor
+// so Newton always drives them to rounding (numerics/newmark.hpp explains why: a multiplier reacts
+// to a constraint error eps with about 4 M eps / dt^2).
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "dynamics/equations.hpp"
+#include "dynamics/forward_model.hpp"
+
+namespace jointload::dynamics {
+
+template <int N, int M>
+struct ForwardSystem {
+  static constexpr int kDynamic = N;
+  static constexpr int kAlgebraic = M;
+
+  const ForwardModel* model = nullptr;
+  double coordinate_scale = 1.0;         // typical |q| [rad or m]
+  double multiplier_scale = 1.0;         // typical |lambda| [N]
+  double generalized_force_scale = 1.0;  // typical |F_r| [N or N m]
+
+  explicit ForwardSystem(const ForwardModel& m) : model(&m) {
+    m.check_complete();
+    if (m.coordinate_count() != N || m.constraint_count() != M)
+      throw std::invalid_argument("dynamics::ForwardSystem<" + std::to_string(N) + ", " +
+                                  std::to_string(M) + ">: the model has " +
+                                  std::to_string(m.coordinate_count()) + " coordinates and " +
+                                  std::to_string(m.constraint_count()) + " constraints");
+  }
+
+  template <class T>
+  void residual(const Eigen::Matrix<T, N, 1>& q, const Eigen::Matrix<T, N, 1>& qd,
+                const Eigen::Matrix<T, N, 1>& qdd, const Eigen::Matrix<T, M, 1>& lambda, double t,
+                Eigen::Matrix<T, N + M, 1>& r) const {
+    kane_residual<T>(*model, q, qd, qdd, lambda, t, r);
+  }
+  Eigen::Matrix<double, N + M, 1> unknown_scale() const {
+    Eigen::Matrix<double, N + M, 1> s = Eigen::Matrix<double, N + M, 1>::Zero();
+    s.template head<N>().setConstant(coordinate_scale);
+    s.template tail<M>().setConstant(multiplier_scale);
+    return s;
+  }
+  Eigen::Matrix<double, N + M, 1> residual_scale() const {
+    Eigen::Matrix<double, N + M, 1> s = Eigen::Matrix<double, N + M, 1>::Zero();
+    s.template head<N>().setConstant(generalized_force_scale);
+    s.template tail<M>().setConstant(1e-300);  // always solved to rounding
+    return s;
+  }
+};
+
+}  // namespace jointload::dynamics
