@@ -148,7 +148,7 @@ Vec3<T> point_velocity(const ForwardModel& model, const Kinematics<T>& k, PointI
   return b.velocity + b.angular_velocity.cross(b.rotation * p.position.cast<T>());
 }
 
-// Phi of one constraint and its unit direction n (the multiplier's force direction).
+// Phi of one point constraint and its unit direction n (the multiplier's force direction).
 template <typename T>
 T constraint_value(const ForwardModel& model, const Kinematics<T>& k, const Constraint& c,
                    Vec3<T>& direction) {
@@ -163,6 +163,63 @@ T constraint_value(const ForwardModel& model, const Kinematics<T>& k, const Cons
   return length - T(c.radius);
 }
 
+// A height patch at (u, v): the point, outward unit normal and the two tangents dS/du, dS/dv,
+// all in N components.
+template <typename T>
+struct PatchPoint {
+  Vec3<T> point, normal, tangent_u, tangent_v;
+};
+template <typename T>
+PatchPoint<T> patch_point(const HeightPatch& patch, const Kinematics<T>& k, const T& u,
+                          const T& v) {
+  const forces::PolynomialSurface& s = patch.polynomial;
+  T f, fu, fv;
+  if (patch.sphere_cap) {
+    using std::sqrt;
+    const T du = u - patch.cap_centre[s.u_axis], dv = v - patch.cap_centre[s.v_axis];
+    const T root = sqrt(patch.cap_radius * patch.cap_radius - du * du - dv * dv);
+    const double side = s.outward > 0 ? 1.0 : -1.0;  // upper (+) or lower (-) cap
+    f = patch.cap_centre[s.height_axis] + side * root;
+    fu = -side * du / root;
+    fv = -side * dv / root;
+  } else {
+    const forces::HeightValue<T> h = forces::evaluate(s, u, v);
+    f = h.f;
+    fu = h.fu;
+    fv = h.fv;
+  }
+  Vec3<T> p, tu = Vec3<T>::Zero(), tv = Vec3<T>::Zero(), n;
+  p[s.u_axis] = u;
+  p[s.v_axis] = v;
+  p[s.height_axis] = f;
+  tu[s.u_axis] = T(1);
+  tu[s.height_axis] = fu;
+  tv[s.v_axis] = T(1);
+  tv[s.height_axis] = fv;
+  n[s.u_axis] = -fu;
+  n[s.v_axis] = -fv;
+  n[s.height_axis] = T(1);
+  n *= T(s.outward) / n.norm();
+  PatchPoint<T> out;
+  if (patch.body == kGround) {
+    out = {p, n, tu, tv};
+  } else {
+    const BodyKinematics<T>& b = k[patch.body.index];
+    out = {b.position + b.rotation * p, b.rotation * n, b.rotation * tu, b.rotation * tv};
+  }
+  return out;
+}
+
+// The contact of a SurfaceContact at the algebraic unknowns x (lambda, u_a, v_a, u_b, v_b follow
+// first_algebraic).
+template <typename T, class L>
+void surface_contact(const Constraint& c, const Kinematics<T>& k, const L& x, PatchPoint<T>& on_a,
+                     PatchPoint<T>& on_b) {
+  const int i = c.first_algebraic;
+  on_a = patch_point<T>(c.surface_a, k, T(x[i + 1]), T(x[i + 2]));
+  on_b = patch_point<T>(c.surface_b, k, T(x[i + 3]), T(x[i + 4]));
+}
+
 // Resultant applied force and moment about G on every body: gravity, springs, known loads,
 // constraint forces lambda n (multipliers in the model's constraint order).
 template <typename T, class L>
@@ -174,11 +231,13 @@ void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& l
     force[b] = model.bodies()[b].mass * model.gravity().cast<T>();
     moment[b].setZero();
   }
-  const auto add_force = [&](PointId at, const Vec3<T>& f) {
-    const BodyId body = model.point(at).body;
+  const auto add_force_at = [&](BodyId body, const Vec3<T>& at, const Vec3<T>& f) {
     if (body == kGround) return;
     force[body.index] += f;
-    moment[body.index] += (point_position(model, k, at) - k[body.index].position).cross(f);
+    moment[body.index] += (at - k[body.index].position).cross(f);
+  };
+  const auto add_force = [&](PointId at, const Vec3<T>& f) {
+    add_force_at(model.point(at).body, point_position(model, k, at), f);
   };
   for (const PointSpring& s : model.springs()) {
     const Vec3<T> pa = point_position(model, k, s.a), pb = point_position(model, k, s.b);
@@ -198,14 +257,23 @@ void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& l
       add_force(l.point, value);
     }
   }
-  for (int c = 0; c < model.constraint_count(); ++c) {
-    Vec3<T> n;
-    constraint_value(model, k, model.constraints()[c], n);
-    add_force(model.constraints()[c].point, T(lambda[c]) * n);
+  for (const Constraint& c : model.constraints()) {
+    const T magnitude = T(lambda[c.first_algebraic]);
+    if (c.kind == ConstraintKind::SurfaceContact) {
+      PatchPoint<T> a, b;
+      surface_contact(c, k, lambda, a, b);
+      add_force_at(c.surface_b.body, b.point, magnitude * a.normal);
+      add_force_at(c.surface_a.body, b.point, -magnitude * a.normal);
+    } else {
+      Vec3<T> n;
+      constraint_value(model, k, c, n);
+      add_force(c.point, magnitude * n);
+    }
   }
 }
 
-// R = (M qdd - f - G^T lambda ; Phi): n + m rows into r (an Eigen vector of scalar T).
+// R = (M qdd - f - G^T lambda ; Phi): n + algebraic_count rows into r (Eigen vector of T);
+// `lambda` holds all algebraic unknowns (multipliers and contact coordinates).
 template <typename T, class V, class L, class R>
 void kane_residual(const ForwardModel& model, const V& q, const V& qd, const V& qdd,
                    const L& lambda, double t, R& r) {
@@ -239,9 +307,19 @@ void kane_residual(const ForwardModel& model, const V& q, const V& qd, const V& 
   }
   for (const CoordinateSpring& s : model.coordinate_springs())
     r[s.coordinate] += s.stiffness * (q[s.coordinate] - s.rest) + s.damping * qd[s.coordinate];
-  for (int c = 0; c < model.constraint_count(); ++c) {
-    Vec3<T> unused;
-    r[n + c] = constraint_value(model, k, model.constraints()[c], unused);
+  for (const Constraint& c : model.constraints()) {
+    const int row = n + c.first_algebraic;
+    if (c.kind == ConstraintKind::SurfaceContact) {
+      PatchPoint<T> a, b;
+      surface_contact(c, k, lambda, a, b);
+      const Vec3<T> gap = a.point - b.point;
+      for (int i = 0; i < 3; ++i) r[row + i] = gap[i];
+      r[row + 3] = a.normal.dot(b.tangent_u);
+      r[row + 4] = a.normal.dot(b.tangent_v);
+    } else {
+      Vec3<T> unused;
+      r[row] = constraint_value(model, k, c, unused);
+    }
   }
 }
 

@@ -2,6 +2,9 @@
 
 #include <ceres/jet.h>
 
+#include <stdexcept>
+#include <string>
+
 #include "dynamics/equations.hpp"
 
 namespace jointload::dynamics {
@@ -11,7 +14,7 @@ using Vector = Eigen::VectorXd;
 
 Vector residual(const ForwardModel& model, const Vector& q, const Vector& qd, const Vector& qdd,
                 const Vector& lambda, double t) {
-  Vector r(model.coordinate_count() + model.constraint_count());
+  Vector r(model.coordinate_count() + model.algebraic_count());
   kane_residual<double>(model, q, qd, qdd, lambda, t, r);
   return r;
 }
@@ -19,7 +22,7 @@ Vector residual(const ForwardModel& model, const Vector& q, const Vector& qd, co
 
 Eigen::MatrixXd mass_matrix(const ForwardModel& model, const Vector& q) {
   const int n = model.coordinate_count();
-  const Vector zero = Vector::Zero(n), lambda = Vector::Zero(model.constraint_count());
+  const Vector zero = Vector::Zero(n), lambda = Vector::Zero(model.algebraic_count());
   const Vector r0 = residual(model, q, zero, zero, lambda, 0.0);
   Eigen::MatrixXd m(n, n);
   for (int s = 0; s < n; ++s)  // the residual is linear in qdd: exact columns
@@ -29,15 +32,14 @@ Eigen::MatrixXd mass_matrix(const ForwardModel& model, const Vector& q) {
 
 Vector forcing(const ForwardModel& model, const Vector& q, const Vector& qd, double t) {
   const int n = model.coordinate_count();
-  return -residual(model, q, qd, Vector::Zero(n), Vector::Zero(model.constraint_count()), t)
-              .head(n);
+  return -residual(model, q, qd, Vector::Zero(n), Vector::Zero(model.algebraic_count()), t).head(n);
 }
 
 Vector constraint_values(const ForwardModel& model, const Vector& q) {
   const int n = model.coordinate_count();
-  return residual(model, q, Vector::Zero(n), Vector::Zero(n),
-                  Vector::Zero(model.constraint_count()), 0.0)
-      .tail(model.constraint_count());
+  return residual(model, q, Vector::Zero(n), Vector::Zero(n), Vector::Zero(model.algebraic_count()),
+                  0.0)
+      .tail(model.algebraic_count());
 }
 
 namespace {
@@ -54,8 +56,16 @@ T constraint_rate(const ForwardModel& model, const V& q, const V& qd, int c) {
 }
 }  // namespace
 
+void require_point_constraints(const ForwardModel& model, const char* what) {
+  for (const Constraint& c : model.constraints())
+    if (c.kind == ConstraintKind::SurfaceContact)
+      throw std::invalid_argument(std::string("dynamics::") + what + ": constraint '" + c.name +
+                                  "' is a surface contact (point constraints only)");
+}
+
 Eigen::MatrixXd constraint_jacobian(const ForwardModel& model, const Vector& q) {
-  const int n = model.coordinate_count(), m = model.constraint_count();
+  require_point_constraints(model, "constraint_jacobian");
+  const int n = model.coordinate_count(), m = model.algebraic_count();
   Eigen::MatrixXd g(m, n);
   for (int c = 0; c < m; ++c)
     for (int s = 0; s < n; ++s)
@@ -65,7 +75,8 @@ Eigen::MatrixXd constraint_jacobian(const ForwardModel& model, const Vector& q) 
 
 void accelerations(const ForwardModel& model, const Vector& q, const Vector& qd, double t,
                    Vector& qdd, Vector& lambda) {
-  const int n = model.coordinate_count(), m = model.constraint_count();
+  require_point_constraints(model, "accelerations");
+  const int n = model.coordinate_count(), m = model.algebraic_count();
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n + m, n + m);
   Vector b(n + m);
   a.topLeftCorner(n, n) = mass_matrix(model, q);

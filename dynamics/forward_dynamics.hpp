@@ -12,9 +12,10 @@ Eigen::MatrixXd mass_matrix(const ForwardModel& model, const Eigen::VectorXd& q)
 // f(q, qd, t) of M qdd = f + G^T lambda: applied generalized forces minus velocity products.
 Eigen::VectorXd forcing(const ForwardModel& model, const Eigen::VectorXd& q,
                         const Eigen::VectorXd& qd, double t);
-// G(q) = dPhi/dq (m x n); row c is n_c . v_r(P_c).
+// G(q) = dPhi/dq (m x n); row c is n_c . v_r(P_c). Point constraints only (this and
+// accelerations throw std::invalid_argument for a surface contact).
 Eigen::MatrixXd constraint_jacobian(const ForwardModel& model, const Eigen::VectorXd& q);
-// Phi(q).
+// Phi(q), or with surface contacts the algebraic rows at zero contact coordinates (tests).
 Eigen::VectorXd constraint_values(const ForwardModel& model, const Eigen::VectorXd& q);
 
 // qdd and lambda from [M -G^T; G 0] (qdd; lambda) = (f; -Gdot qd): the index-1 form, used to

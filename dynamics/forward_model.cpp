@@ -18,6 +18,14 @@ int coordinate_count(JointKind kind) {
   return 0;
 }
 
+int algebraic_count(ConstraintKind kind) { return kind == ConstraintKind::SurfaceContact ? 5 : 1; }
+
+bool ForwardModel::is_multiplier(int algebraic) const {
+  for (const Constraint& c : constraints_)
+    if (algebraic == c.first_algebraic) return true;
+  return false;
+}
+
 BodyId ForwardModel::add_body(std::string name, double mass, const Matrix3& central_inertia) {
   if (!(mass > 0.0) || !std::isfinite(mass))
     throw std::invalid_argument("dynamics: body '" + name + "': mass must be positive");
@@ -89,18 +97,32 @@ void ForwardModel::add_known_load(KnownLoad load) {
 
 int ForwardModel::add_constraint(Constraint constraint) {
   const std::string what = "constraint '" + constraint.name + "'";
-  check_point(constraint.point, what);
-  if (point(constraint.point).body == kGround)
-    throw std::invalid_argument("dynamics: " + what + ": the point must be on a moving body");
-  if (constraint.kind == ConstraintKind::PointOnPlane) {
+  if (constraint.kind == ConstraintKind::SurfaceContact) {
+    for (const HeightPatch* s : {&constraint.surface_a, &constraint.surface_b})
+      if (s->body != kGround && (s->body.index < 0 || s->body.index >= body_count()))
+        throw std::invalid_argument("dynamics: " + what + ": unknown surface body");
+    if (constraint.surface_a.body == constraint.surface_b.body)
+      throw std::invalid_argument("dynamics: " + what + ": both surfaces on one body");
+    for (const HeightPatch* s : {&constraint.surface_a, &constraint.surface_b})
+      if (s->sphere_cap && !(s->cap_radius > 0.0))
+        throw std::invalid_argument("dynamics: " + what + ": cap radius must be positive");
+  } else {
+    check_point(constraint.point, what);
+    if (point(constraint.point).body == kGround)
+      throw std::invalid_argument("dynamics: " + what + ": the point must be on a moving body");
+  }
+  if (constraint.kind == ConstraintKind::SurfaceContact) {
+  } else if (constraint.kind == ConstraintKind::PointOnPlane) {
     if (!(constraint.normal.norm() > 0.0))
       throw std::invalid_argument("dynamics: " + what + ": zero normal");
     constraint.normal.normalize();
   } else if (!(constraint.radius > 0.0)) {
     throw std::invalid_argument("dynamics: " + what + ": radius must be positive");
   }
+  constraint.first_algebraic = algebraic_count_;
+  algebraic_count_ += dynamics::algebraic_count(constraint.kind);
   constraints_.push_back(std::move(constraint));
-  return constraint_count() - 1;
+  return constraints_.back().first_algebraic;
 }
 
 void ForwardModel::check_complete() const {

@@ -29,6 +29,16 @@
 // equals lambda dPhi/dq_r, so G = dPhi/dq and lambda is a force [N] with a meaning.
 //   PointOnPlane:  n.(p_P - c) = 0, n the plane normal (ground), c a point of the plane
 //   PointOnSphere: |p_P - c| - radius = 0, n = (p_P - c)/|p_P - c|
+//   SurfaceContact (Engin & Moeinzadeh 1982, eq. 68-76): height-field surface A on body A (or
+//     ground) touches surface B on body B at one point; the contact points' patch coordinates
+//     (u_a, v_a, u_b, v_b) are extra algebraic unknowns solved with the motion. Five equations:
+//     S_A(u_a, v_a) = S_B(u_b, v_b) (3, N components) and n_A . dS_B/du_b = n_A . dS_B/dv_b = 0
+//     (the normals colinear, written as A's normal orthogonal to B's tangents). The force is
+//     lambda n_A on B at the contact point (n_A: A's outward normal, so lambda > 0 presses the
+//     surfaces together), -lambda n_A on A. Its power lambda n_A . (v_B - v_A)(C) vanishes while
+//     the surfaces stay in contact, so it is workless; lambda is the contact force [N].
+// Algebraic unknowns, in constraint order: point constraints 1 (lambda), surface contacts 5
+// (lambda, u_a, v_a, u_b, v_b); residual rows likewise (Constraint::first_algebraic).
 // Frames and units as kane/model.hpp: SI, vectors in N components unless said.
 //
 // Model-building mistakes throw std::invalid_argument naming the declaration.
@@ -36,6 +46,7 @@
 #include <string>
 #include <vector>
 
+#include "forces/contact_geometry.hpp"
 #include "forces/spring.hpp"
 #include "kane/dimensions.hpp"
 #include "kane/model.hpp"
@@ -104,7 +115,20 @@ struct KnownLoad {
   std::function<Vector3(double)> value;
 };
 
-enum class ConstraintKind { PointOnPlane, PointOnSphere };
+// A height field h = f(u, v) on a body (forces::PolynomialSurface: its axes, outward sign and
+// coefficients), or a spherical cap of `cap_radius` about `cap_centre` (body axes) on the side
+// given by the surface's `outward`: -1 the lower cap h = c_h - sqrt(r^2 - du^2 - dv^2) of a ball
+// (material above it), +1 the upper cap. Used where a closed form is wanted (a ball on a plane
+// keeps its centre at height r).
+struct HeightPatch {
+  BodyId body = kGround;
+  forces::PolynomialSurface polynomial;
+  bool sphere_cap = false;
+  Vector3 cap_centre = Vector3::Zero();
+  double cap_radius = 0.0;
+};
+
+enum class ConstraintKind { PointOnPlane, PointOnSphere, SurfaceContact };
 struct Constraint {
   std::string name;
   ConstraintKind kind = ConstraintKind::PointOnPlane;
@@ -112,7 +136,10 @@ struct Constraint {
   Vector3 centre = Vector3::Zero();   // plane point or sphere centre, ground
   Vector3 normal = Vector3::UnitY();  // plane normal (unit), ground
   double radius = 0.0;                // sphere
+  HeightPatch surface_a, surface_b;   // SurfaceContact (point unused)
+  int first_algebraic = 0;            // set by add_constraint
 };
+int algebraic_count(ConstraintKind kind);
 
 class ForwardModel {
  public:
@@ -125,11 +152,13 @@ class ForwardModel {
   void add_spring(PointSpring spring);
   void add_coordinate_spring(CoordinateSpring spring);
   void add_known_load(KnownLoad load);
-  int add_constraint(Constraint constraint);  // returns its multiplier index
+  int add_constraint(Constraint constraint);  // returns its first algebraic index (lambda)
 
   int body_count() const { return static_cast<int>(bodies_.size()); }
   int coordinate_count() const { return coordinate_count_; }
   int constraint_count() const { return static_cast<int>(constraints_.size()); }
+  int algebraic_count() const { return algebraic_count_; }  // multipliers + contact coordinates
+  bool is_multiplier(int algebraic) const;                  // lambda (else a patch coordinate)
   const ForwardBody& body(BodyId id) const { return bodies_.at(id.index); }
   const ForwardPoint& point(PointId id) const { return points_.at(id.index); }
   const std::vector<ForwardBody>& bodies() const { return bodies_; }
@@ -155,6 +184,7 @@ class ForwardModel {
   std::vector<Constraint> constraints_;
   Vector3 gravity_ = Vector3::Zero();
   int coordinate_count_ = 0;
+  int algebraic_count_ = 0;
 };
 
 }  // namespace jointload::dynamics

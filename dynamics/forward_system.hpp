@@ -29,11 +29,11 @@ struct ForwardSystem {
 
   explicit ForwardSystem(const ForwardModel& m) : model(&m) {
     m.check_complete();
-    if (m.coordinate_count() != N || m.constraint_count() != M)
+    if (m.coordinate_count() != N || m.algebraic_count() != M)
       throw std::invalid_argument("dynamics::ForwardSystem<" + std::to_string(N) + ", " +
                                   std::to_string(M) + ">: the model has " +
                                   std::to_string(m.coordinate_count()) + " coordinates and " +
-                                  std::to_string(m.constraint_count()) + " constraints");
+                                  std::to_string(m.algebraic_count()) + " algebraic unknowns");
   }
 
   template <class T>
@@ -45,7 +45,8 @@ struct ForwardSystem {
   Eigen::Matrix<double, N + M, 1> unknown_scale() const {
     Eigen::Matrix<double, N + M, 1> s = Eigen::Matrix<double, N + M, 1>::Zero();
     s.template head<N>().setConstant(coordinate_scale);
-    s.template tail<M>().setConstant(multiplier_scale);
+    for (int i = 0; i < M; ++i)
+      s[N + i] = model->is_multiplier(i) ? multiplier_scale : coordinate_scale;
     return s;
   }
   Eigen::Matrix<double, N + M, 1> residual_scale() const {
