@@ -156,3 +156,60 @@ TEST(ForwardDynamics, ModelMistakesAreRejected) {
 
 }  // namespace
 }  // namespace jointload::dynamics
+
+namespace jointload::dynamics {
+namespace {
+
+// The step-to-step oscillation of an index-3 multiplier: the trapezoidal rule leaves the
+// period-2-steps mode of lambda undamped, so every local error (an inconsistent start, the
+// truncation error of each step) feeds it; generalized-alpha (rho_inf = 0.8) damps it. Measured
+// by the second difference |lambda_k - 2 lambda_k-1 + lambda_k-2| / 4 over steps 190-200
+// (the smooth motion contributes lambda'' dt^2 / 4).
+double lambda_oscillation(double rho_inf, bool consistent) {
+  const ForwardModel model = testing::sliding_body(false);
+  VectorXd q0, qd0, qdd0, lambda0;
+  testing::sliding_start(false, q0, qd0);
+  accelerations(model, q0, qd0, 0.0, qdd0, lambda0);
+  ForwardSystem<6, 1> system(model);
+  system.multiplier_scale = 10.0;
+  system.generalized_force_scale = 10.0;
+  numerics::NewmarkOptions options;
+  options.increment_tolerance = 1e-12;
+  const numerics::GeneralizedAlphaParameters p = numerics::generalized_alpha_parameters(rho_inf);
+  numerics::GeneralizedAlphaState<6, 1> s;
+  s.q = q0;
+  s.qd = qd0;
+  if (consistent) {
+    s.qdd = qdd0;
+    s.a = qdd0;
+    s.lambda = lambda0;
+  }
+  const double dt = 1e-3;
+  double l1 = 0.0, l2 = 0.0, worst = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    const auto report = numerics::generalized_alpha_step(system, options, p, s, dt);
+    if (!report.ok()) {
+      ADD_FAILURE() << "t = " << report.failed_at;
+      break;
+    }
+    if (k >= 190) worst = std::max(worst, std::abs(s.lambda[0] - 2 * l1 + l2) / 4);
+    l2 = l1;
+    l1 = s.lambda[0];
+  }
+  return worst;
+}
+
+TEST(ForwardDynamics, GeneralizedAlphaDampsTheMultiplierOscillation) {
+  for (bool consistent : {true, false}) {
+    const double trapezoidal = lambda_oscillation(1.0, consistent);
+    const double damped = lambda_oscillation(0.8, consistent);
+    std::printf(
+        "lambda step-to-step oscillation at 0.2 s, dt 1e-3, %s start [N]: trapezoidal "
+        "%.3e, generalized-alpha 0.8 %.3e\n",
+        consistent ? "consistent" : "inconsistent (qdd = 0, lambda = 0)", trapezoidal, damped);
+    EXPECT_LT(damped, 0.01 * trapezoidal);
+  }
+}
+
+}  // namespace
+}  // namespace jointload::dynamics
