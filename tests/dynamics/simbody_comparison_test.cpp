@@ -113,6 +113,53 @@ TEST(SimbodyComparison, DoublePendulumTrajectory) {
 #endif
 }
 
+TEST(SimbodyComparison, HingePairTrajectory) {
+#ifndef JOINTLOAD_HAVE_SIMBODY
+  GTEST_SKIP() << "Simbody (libsimbody-dev) not found at configure time";
+#else
+  const ForwardModel model = testing::hinge_pair();
+  VectorXd q0(2), qd0(2);
+  q0 << 1.0, -0.6;
+  qd0 << -0.5, 2.0;
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  SimTK::Force::UniformGravity gravity(forces, matter, SimTK::Vec3(0, -9.81, 0));
+  const testing::LinkData a = testing::link1(), b = testing::link2();
+  // Pin turns about the z of its frames; F and M turned by +90 deg about y put it on link1's x.
+  const SimTK::Rotation z_to_x(SimTK::Pi / 2, SimTK::YAxis);
+  SimTK::MobilizedBody::Pin first(matter.Ground(), SimTK::Transform(), simbody_body(a),
+                                  SimTK::Transform(SimTK::Vec3(0, a.upper, 0)));
+  SimTK::MobilizedBody::Pin second(first, SimTK::Transform(z_to_x, SimTK::Vec3(0, -a.lower, 0)),
+                                   simbody_body(b),
+                                   SimTK::Transform(z_to_x, SimTK::Vec3(0, b.upper, 0)));
+  SimTK::State state = system.realizeTopology();
+  first.setOneQ(state, 0, q0[0]);
+  second.setOneQ(state, 0, q0[1]);
+  first.setOneU(state, 0, qd0[0]);
+  second.setOneU(state, 0, qd0[1]);
+  system.realize(state, SimTK::Stage::Acceleration);
+  VectorXd qdd, lambda;
+  accelerations(model, q0, qd0, 0.0, qdd, lambda);
+  const double acceleration_error =
+      std::max(std::abs(qdd[0] - state.getQDotDot()[0]), std::abs(qdd[1] - state.getQDotDot()[1]));
+  const double t_end = 1.0, dt = 5e-4;
+  simbody_integrate(system, state, t_end);
+  const VectorXd reference =
+      (VectorXd(2) << first.getOneQ(state, 0), second.getOneQ(state, 0)).finished();
+  const auto coarse = testing::integrate<2, 0>(model, q0, qd0, dt, 2000);
+  const auto fine = testing::integrate<2, 0>(model, q0, qd0, dt / 2, 4000);
+  const VectorXd extrapolated = (4.0 * fine.q - coarse.q) / 3.0;
+  std::printf(
+      "hinge pair: |qdd - simbody| %.3e; at %.1f s Newmark dt %.1e |dq| %.3e, dt %.1e "
+      "|dq| %.3e, Richardson %.3e\n",
+      acceleration_error, t_end, dt, (coarse.q - reference).cwiseAbs().maxCoeff(), dt / 2,
+      (fine.q - reference).cwiseAbs().maxCoeff(), (extrapolated - reference).cwiseAbs().maxCoeff());
+  EXPECT_LT(acceleration_error, 1e-11);
+  EXPECT_LT((extrapolated - reference).cwiseAbs().maxCoeff(), 1e-8);
+#endif
+}
+
 TEST(SimbodyComparison, SlidingContactTrajectory) {
 #ifndef JOINTLOAD_HAVE_SIMBODY
   GTEST_SKIP() << "Simbody (libsimbody-dev) not found at configure time";

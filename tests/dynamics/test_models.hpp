@@ -52,6 +52,31 @@ inline ForwardModel double_pendulum() {
   return m;
 }
 
+// Planar-free hinge pair: a revolute about ground z, then one about link1's x (non-parallel axes,
+// so the motion is 3-D).
+inline ForwardModel hinge_pair() {
+  ForwardModel m;
+  const LinkData a = link1(), b = link2();
+  const BodyId first = m.add_body("link1", a.mass, a.inertia);
+  const BodyId second = m.add_body("link2", b.mass, b.inertia);
+  Joint j1;
+  j1.name = "hinge z";
+  j1.child = first;
+  j1.child_offset = Vector3(0, a.upper, 0);
+  j1.axis = Vector3::UnitZ();
+  m.add_joint(j1);
+  Joint j2 = j1;
+  j2.name = "hinge x";
+  j2.parent = first;
+  j2.child = second;
+  j2.parent_offset = Vector3(0, -a.lower, 0);
+  j2.child_offset = Vector3(0, b.upper, 0);
+  j2.axis = Vector3::UnitX();
+  m.add_joint(j2);
+  m.set_gravity(Vector3(0, -9.81, 0));
+  return m;
+}
+
 inline Eigen::VectorXd pendulum_q0() {
   Eigen::VectorXd q(6);
   q << 0.4, -0.3, 0.2, -0.5, 0.6, 0.1;
