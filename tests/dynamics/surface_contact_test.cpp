@@ -223,3 +223,56 @@ TEST(SurfaceContact, BodyInABowlBalancesEnergyAndIsSecondOrder) {
 
 }  // namespace
 }  // namespace jointload::dynamics
+
+namespace jointload::dynamics {
+namespace {
+
+// A failing step reports why, when and from where: a ball whose centre is 0.15 m below G topples,
+// its contact point runs past the equator of the body's lower cap (the cap is a height field,
+// defined only there) and Newton meets a non-finite residual. The state stays at the last
+// converged step.
+TEST(SurfaceContact, AFailedStepReportsTimeAndState) {
+  ForwardModel model = free_block();
+  Constraint contact;
+  contact.name = "ball on floor";
+  contact.kind = ConstraintKind::SurfaceContact;
+  contact.surface_a.polynomial = forces::polynomial_surface({0.0}, 1, 0, 2, 1.0, 1.0, "floor");
+  contact.surface_b.body = BodyId{0};
+  contact.surface_b.polynomial = forces::polynomial_surface({0.0}, 1, 0, 2, -1.0, 1.0, "ball");
+  contact.surface_b.sphere_cap = true;
+  const Vector3 centre(0.02, -0.15, -0.01);
+  contact.surface_b.cap_centre = centre;
+  contact.surface_b.cap_radius = kBallRadius;
+  model.add_constraint(contact);
+  ForwardSystem<6, 5> system(model);
+  system.multiplier_scale = 10.0;
+  system.generalized_force_scale = 10.0;
+  numerics::NewmarkOptions options;
+  options.max_halvings = 3;
+  numerics::NewmarkState<6, 5> s;
+  const Vector3 angles(0.3, -0.2, 0.5);
+  const Matrix3 r = kane::rotation_matrix(kane::RotationSequence::BodyXYZ, angles);
+  const Vector3 g = Vector3(0.1, kBallRadius, -0.05) - r * centre;
+  const Vector3 touch_body = r.transpose() * (Vector3(0.1, 0.0, -0.05) - g);
+  s.q << g, angles;
+  s.lambda << 10.0, 0.1, -0.05, touch_body.x(), touch_body.z();
+  numerics::NewmarkStepReport<6, 5> report;
+  for (int k = 0; k < 2000 && report.ok(); ++k) {
+    const numerics::NewmarkState<6, 5> before = s;
+    report = numerics::newmark_step(system, options, s, 1e-3);
+    if (!report.ok()) {
+      EXPECT_EQ(s.t, before.t);  // unchanged
+      EXPECT_EQ(s.q, before.q);
+    }
+  }
+  ASSERT_FALSE(report.ok()) << "the ball was expected to topple off its cap";
+  std::printf("toppling ball: %s at t = %.6f s, last converged t = %.6f s, halvings %d\n",
+              numerics::describe(report.status), report.failed_at, report.last_converged.t,
+              report.halvings);
+  EXPECT_GT(report.failed_at, report.last_converged.t);
+  EXPECT_GE(report.last_converged.t, s.t);
+  EXPECT_EQ(report.halvings, options.max_halvings);
+}
+
+}  // namespace
+}  // namespace jointload::dynamics
