@@ -101,6 +101,106 @@ void accelerations(const ForwardModel& model, const Vector& q, const Vector& qd,
   lambda = x.tail(m);
 }
 
+namespace {
+// Geometric rows (the algebraic residual rows) and their Jacobian with respect to z = (q, s):
+// s the non-multiplier algebraic unknowns, in order.
+void geometric_rows(const ForwardModel& model, const Vector& z, const Vector& x_template,
+                    Vector& rows, Eigen::MatrixXd* jacobian) {
+  const int n = model.coordinate_count(), m = model.algebraic_count();
+  using Jet = ceres::Jet<double, 1>;
+  using JetVector = Eigen::Matrix<Jet, Eigen::Dynamic, 1>;
+  const int nz = static_cast<int>(z.size());
+  rows.resize(m);
+  if (jacobian) jacobian->resize(m, nz);
+  const int passes = jacobian ? nz : 1;
+  for (int pass = 0; pass < passes; ++pass) {
+    JetVector q(n), zero(n), x(m), r(n + m);
+    int k = 0;
+    const auto seed = [&](double value, int index) {
+      Jet j(value);
+      j.v[0] = (jacobian && index == pass) ? 1.0 : 0.0;
+      return j;
+    };
+    for (int i = 0; i < n; ++i, ++k) {
+      q[i] = seed(z[k], k);
+      zero[i] = Jet(0.0);
+    }
+    for (int i = 0; i < m; ++i) {
+      if (model.is_multiplier(i)) {
+        x[i] = Jet(x_template[i]);
+      } else {
+        x[i] = seed(z[k], k);
+        ++k;
+      }
+    }
+    kane_residual<Jet>(model, q, zero, zero, x, 0.0, r);
+    for (int i = 0; i < m; ++i) {
+      rows[i] = r[n + i].a;
+      if (jacobian) (*jacobian)(i, pass) = r[n + i].v[0];
+    }
+  }
+}
+}  // namespace
+
+void consistent_start(const ForwardModel& model, const Vector& q, const Vector& qd, double t,
+                      Vector& qdd, Vector& x) {
+  const int n = model.coordinate_count(), m = model.algebraic_count();
+  int ns = 0;
+  for (int i = 0; i < m; ++i) ns += model.is_multiplier(i) ? 0 : 1;
+  const int nl = m - ns;
+  Vector z(n + ns);
+  z.head(n) = q;
+  for (int i = 0, k = n; i < m; ++i)
+    if (!model.is_multiplier(i)) z[k++] = x[i];
+  Vector rows;
+  Eigen::MatrixXd jz;
+  geometric_rows(model, z, x, rows, &jz);
+  // Contact-coordinate rates: J_q qd + J_s sd = 0 (least squares; exact when qd is consistent).
+  Vector zd(n + ns);
+  zd.head(n) = qd;
+  if (ns > 0) zd.tail(ns) = jz.rightCols(ns).colPivHouseholderQr().solve(-jz.leftCols(n) * qd);
+  // Velocity-product term d/dtau [J(z + tau zd) zd], central difference.
+  const double h = 1e-6 / std::max(1.0, zd.norm());
+  Vector plus, minus;
+  const Vector zp = z + h * zd, zm = z - h * zd;
+  {
+    Eigen::MatrixXd jp, jm;
+    geometric_rows(model, zp, x, plus, &jp);
+    geometric_rows(model, zm, x, minus, &jm);
+    plus = jp * zd;
+    minus = jm * zd;
+  }
+  const Vector bias = (plus - minus) / (2 * h);
+  // Unknowns y = (qdd, lambda, sdd); dynamic rows linear in qdd and lambda at fixed (q, qd, s).
+  const auto dynamic_rows = [&](const Vector& qdd_trial, const Vector& x_trial) {
+    Vector r(n + m);
+    kane_residual<double>(model, q, qd, qdd_trial, x_trial, t, r);
+    return Vector(r.head(n));
+  };
+  Vector x0 = x;
+  for (int i = 0; i < m; ++i)
+    if (model.is_multiplier(i)) x0[i] = 0.0;
+  const Vector r0 = dynamic_rows(Vector::Zero(n), x0);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n + m, n + m);
+  Vector b = Vector::Zero(n + m);
+  for (int j = 0; j < n; ++j) a.block(0, j, n, 1) = dynamic_rows(Vector::Unit(n, j), x0) - r0;
+  for (int i = 0, l = 0; i < m; ++i) {
+    if (!model.is_multiplier(i)) continue;
+    Vector xi = x0;
+    xi[i] = 1.0;
+    a.block(0, n + l, n, 1) = dynamic_rows(Vector::Zero(n), xi) - r0;
+    ++l;
+  }
+  b.head(n) = -r0;
+  a.block(n, 0, m, n) = jz.leftCols(n);
+  if (ns > 0) a.block(n, n + nl, m, ns) = jz.rightCols(ns);
+  b.tail(m) = -bias;
+  const Vector y = a.fullPivLu().solve(b);
+  qdd = y.head(n);
+  for (int i = 0, l = 0; i < m; ++i)
+    if (model.is_multiplier(i)) x[i] = y[n + l++];
+}
+
 Energy energy(const ForwardModel& model, const Vector& q, const Vector& qd) {
   Kinematics<double> k;
   body_kinematics<double>(model, q, qd, Vector(Vector::Zero(q.size())), k);

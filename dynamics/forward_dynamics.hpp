@@ -23,6 +23,17 @@ Eigen::VectorXd constraint_values(const ForwardModel& model, const Eigen::Vector
 void accelerations(const ForwardModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                    double t, Eigen::VectorXd& qdd, Eigen::VectorXd& lambda);
 
+// Consistent accelerations for any constraints, surface contacts included: given q, qd and the
+// algebraic unknowns x (multipliers ignored; contact coordinates consistent with q, i.e. the
+// geometric rows hold), solves for the contact-coordinate rates, then qdd, the multipliers and the
+// contact-coordinate accelerations from the dynamic rows and the second time derivative of the
+// geometric rows. First derivatives by ceres::Jet; the velocity-product term of the second
+// derivative by a central difference of Jet directional derivatives (step 1e-6 of |(qd, sd)|:
+// relative error about 1e-10), enough for a start. Writes qdd and x (multipliers set).
+void consistent_start(const ForwardModel& model, const Eigen::VectorXd& q,
+                      const Eigen::VectorXd& qd, double t, Eigen::VectorXd& qdd,
+                      Eigen::VectorXd& x);
+
 struct Energy {
   double kinetic = 0.0;  // sum m v^2/2 + w.I w/2 [J]
   double gravity = 0.0;  // -sum m g.p_G [J]

@@ -95,6 +95,16 @@ TEST(SurfaceContact, BallOnPlaneIsItsCentreOnAPlane) {
     system.residual(s.q, s.qd, s.qdd, s.lambda, s.t, rows);
     worst_row = std::max(worst_row, rows.tail<5>().cwiseAbs().maxCoeff());
   }
+  {  // the general consistent start reproduces the point model's index-1 start
+    VectorXd qdd_start, x_start(5);
+    x_start << 0.0, touch.x(), touch.z(), touch_body.x(), touch_body.z();
+    consistent_start(surface_model, q0, qd0, 0.0, qdd_start, x_start);
+    std::printf("consistent_start vs point model: |dqdd| %.3e of %.3e, |d lambda| %.3e of %.3e\n",
+                (qdd_start - qdd0).cwiseAbs().maxCoeff(), qdd0.cwiseAbs().maxCoeff(),
+                std::abs(x_start[0] - lambda0[0]), std::abs(lambda0[0]));
+    EXPECT_LT((qdd_start - qdd0).cwiseAbs().maxCoeff(), 1e-8 * qdd0.cwiseAbs().maxCoeff());
+    EXPECT_LT(std::abs(x_start[0] - lambda0[0]), 1e-8 * std::abs(lambda0[0]));
+  }
   const double q_difference = (s.q - point_run.q).cwiseAbs().maxCoeff();
   const double lambda_difference = std::abs(s.lambda[0] - point_run.lambda[0]);
   std::printf(
