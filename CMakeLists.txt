@@ -98,7 +98,7 @@ jointload_library(forces USES common numerics EXTERNAL Eigen3::Eigen Ceres::cere
 jointload_library(kinematics_input USES common numerics EXTERNAL Ceres::ceres yaml-cpp)
 jointload_library(model USES common kane forces numerics)
 jointload_library(dynamics USES common kane forces numerics EXTERNAL Eigen3::Eigen Ceres::ceres)
-jointload_library(lowerlimb USES common kane model kinematics_input numerics EXTERNAL Boost::boost)
+jointload_library(lowerlimb USES common kane forces model kinematics_input numerics EXTERNAL Boost::boost)
 jointload_library(report USES common plot stats model kinematics_input lowerlimb
                   EXTERNAL PkgConfig::NETTLE)
 jointload_library(studies USES common stats plot report model kinematics_input lowerlimb)
@@ -160,6 +160,9 @@ if(JOINTLOAD_BUILD_BENCH)
     add_executable(bench_${stem} ${source})
     target_link_libraries(bench_${stem} PRIVATE jointload_lowerlimb jointload_forces
                           benchmark::benchmark jointload_warnings)
+    if(stem MATCHES "^study_")  # benchmarks of whole studies
+      target_link_libraries(bench_${stem} PRIVATE jointload_studies)
+    endif()
     set_target_properties(bench_${stem} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   endforeach()
 endif()

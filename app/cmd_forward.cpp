@@ -1,8 +1,9 @@
 // `jointload forward`: the Engin & Moeinzadeh (1982) 2-D forward dynamic knee model
 // (lowerlimb/forward_run.hpp). One response -> OUTDIR/forward.csv, forward.sto, summary.yaml;
 // --sweep -> OUTDIR/sweep.csv (the report's 30 pulses). Everything is computed before any file is
-// written, so a failed run leaves no result files.
+// written, and the files are staged and put in place as one set (common/output_folder.hpp).
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -13,9 +14,11 @@
 #include "app/command.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/output_folder.hpp"
 #include "lowerlimb/forward_run.hpp"
 #include "report/forward_figures.hpp"
 #include "report/forward_outputs.hpp"
+#include "report/plausibility.hpp"
 #include "report/report.hpp"
 
 namespace jointload::app {
@@ -33,6 +36,7 @@ struct ForwardOptions {
   bool plots = false;
   int threads = 0;
   bool quiet = false;
+  bool strict = false;
 };
 
 lowerlimb::ForwardCase build_case(const ForwardOptions& o) {
@@ -54,6 +58,17 @@ lowerlimb::ForwardCase build_case(const ForwardOptions& o) {
   if (o.hyperextension) c.hyperextension_limit_deg = *o.hyperextension;
   if (o.unilateral) c.unilateral_contact = true;
   if (o.printed_profile) c.model.tibia_profile.c[2] = kTibiaX2CoefficientPrinted;
+  // Every number option is finite ("--dt inf" would be a 0-step "success"); the case's own
+  // plausibility rules (lowerlimb::validate) then apply to the options as to the file.
+  for (const auto& [name, value] : {std::pair{"--dt", o.dt},
+                                    {"--tolerance", o.tolerance},
+                                    {"--end-time", o.end_time},
+                                    {"--amplitude", o.amplitude},
+                                    {"--duration", o.duration},
+                                    {"--moment", o.moment},
+                                    {"--hyperextension-limit", o.hyperextension}})
+    if (value && !std::isfinite(*value))
+      throw InputError(std::string("forward: ") + name + " must be a finite number");
   if (o.dt && !(*o.dt > 0.0)) throw InputError("forward: --dt must be > 0");
   if (o.tolerance && !(*o.tolerance > 0.0)) throw InputError("forward: --tolerance must be > 0");
   if (o.max_iterations && *o.max_iterations < 1)
@@ -67,7 +82,10 @@ lowerlimb::ForwardCase build_case(const ForwardOptions& o) {
 void run(const ForwardOptions& o) {
   using namespace lowerlimb;
   const ForwardCase c = build_case(o);
-  const std::filesystem::path out(o.out_dir);
+  // Staged before the run, so an unusable -o is refused at once; the set appears on commit().
+  OutputFolder folder(o.out_dir);
+  folder.protect_input(c.source);
+  const std::filesystem::path& out = folder.staging();
   if (o.sweep) {
     const int threads =
         o.threads > 0 ? o.threads
@@ -82,20 +100,26 @@ void run(const ForwardOptions& o) {
                     << " at t = " << format_number(e.summary.end_time_s) << " s, flexion "
                     << format_number(e.summary.min_flexion_deg) << " deg\n";
         });
-    ensure_directory(out);
+    require_finite(sweep.table, "sweep", {"turning_time_s"});  // NaN: stopped otherwise
+    const std::vector<std::string> warnings = report::sweep_warnings(sweep);
+    report::handle_warnings(warnings, o.strict, false, std::cerr);
     report::write_sweep_csv((out / "sweep.csv").string(), sweep);
     report::RunReport run_report("jointload forward --sweep: the report's 30 pulse responses");
     run_report.add_input(c.source, "base case");
+    for (const std::string& w : warnings) run_report.add_note("Warning: " + w);
     run_report.add_output(out / "sweep.csv", "one row per pulse shape, amplitude and duration");
     run_report.write(out);
-    if (!o.quiet) std::cout << (out / "sweep.csv").string() << '\n';
+    folder.commit();
+    if (!o.quiet) std::cout << (folder.destination() / "sweep.csv").string() << '\n';
     return;
   }
   const ForwardRun result = run_forward(c);
   if (!result.ok()) throw NumericalError(result.message);
-  ensure_directory(out);
-  write_csv(out / "forward.csv", result.table);
-  write_sto(out / "forward.sto", result.table, "jointload forward", "t_s", true);
+  require_finite(result.table, "forward");  // no result file holds a non-finite number
+  const std::vector<std::string> warnings = report::forward_warnings(result);
+  report::handle_warnings(warnings, o.strict, false, std::cerr);
+  write_csv_and_sto(out / "forward.csv", out / "forward.sto", result.table, "jointload forward",
+                    "t_s", true);
   AtomicFile summary(out / "summary.yaml");
   summary.stream() << report::summary_yaml(c, result);
   summary.commit();
@@ -106,6 +130,7 @@ void run(const ForwardOptions& o) {
                                         " N, t0 = " + format_number(c.pulse.duration_s) + " s");
   run_report.add_parameter("dt_s", format_number(c.dt_s));
   report::add_forward_key_numbers(run_report, result.table);
+  for (const std::string& w : warnings) run_report.add_note("Warning: " + w);
   if (o.plots)
     for (const auto& figure : report::write_forward_figures(result.table, out))
       run_report.add_figure(figure);
@@ -113,7 +138,8 @@ void run(const ForwardOptions& o) {
   run_report.add_output(out / "forward.sto", "the same table for OpenSim");
   run_report.add_output(out / "summary.yaml", "turning point, peaks, energy drift, iterations");
   run_report.write(out);
-  if (!o.quiet) std::cout << (out / "forward.csv").string() << '\n';
+  folder.commit();
+  if (!o.quiet) std::cout << (folder.destination() / "forward.csv").string() << '\n';
 }
 
 void setup(CLI::App& command) {
@@ -123,7 +149,8 @@ void setup(CLI::App& command) {
   command
       .add_option("-o,--output", options->out_dir,
                   "output folder: forward.csv, forward.sto (OpenSim), summary.yaml, report.md; "
-                  "with --sweep sweep.csv")
+                  "with --sweep sweep.csv (created; an earlier jointload result there is "
+                  "replaced as a whole)")
       ->required();
   command.add_option("--dt", options->dt, "time step, s (report: 1e-4)");
   command.add_option("--tolerance", options->tolerance,
@@ -151,6 +178,10 @@ void setup(CLI::App& command) {
       ->check(CLI::NonNegativeNumber);
   command.add_flag("-q,--quiet", options->quiet,
                    "print nothing but warnings and errors (no sweep progress lines)");
+  command.add_flag(
+      "--strict", options->strict,
+      "make warnings errors: energy drift above 1 % of the external work (with --sweep: "
+      "of any pulse)");
   command.callback([options] { run(*options); });
 }
 

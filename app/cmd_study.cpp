@@ -2,10 +2,13 @@
 // top of the inverse model. Each writes its tables, figures and report.md into -o OUTDIR; long
 // runs print one progress line per finished inverse run on stderr and use every core (--threads);
 // results never depend on the thread count.
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -13,11 +16,14 @@
 #include "app/command.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/output_folder.hpp"
 #include "common/table.hpp"
 #include "lowerlimb/inverse_run.hpp"
+#include "studies/cohort_spm.hpp"
 #include "studies/cohort_study.hpp"
 #include "studies/rollback_study.hpp"
 #include "studies/sample_study.hpp"
+#include "studies/sensitivity_study.hpp"
 
 namespace jointload::app {
 namespace {
@@ -34,10 +40,15 @@ struct CommonOptions {
 };
 
 void add_common(CLI::App& command, CommonOptions& o, bool threads) {
-  command.add_option("-o,--output", o.output, "output folder (created)")->required();
+  command
+      .add_option("-o,--output", o.output,
+                  "output folder (created; an earlier jointload result there is replaced as a "
+                  "whole, any other non-empty folder is refused)")
+      ->required();
   command
       .add_option("--frames", o.frames,
-                  "time samples per inverse run over t in [0, 1] (default 101)")
+                  "time samples per inverse run over t in [0, 1] (default " +
+                      std::to_string(o.frames) + ")")
       ->check(CLI::Range(2, 100000));
   if (threads)
     command.add_option("--threads", o.threads,
@@ -87,9 +98,15 @@ std::string seconds_text(double s) {
 // ---- compare ----
 struct CompareOptions : CommonOptions {
   std::string metric;
+  bool spm = false;
+  int spm_nodes = 101;
+  double alpha = 0.05;
+  std::size_t permutations = 10000;
+  std::uint64_t seed = 1;
 };
 
 void run_compare(const CompareOptions& o) {
+  OutputFolder::require_usable(o.output);  // before the runs, not after
   const std::string path = o.input.empty() ? studies::default_cohort_path() : o.input;
   const studies::Cohort cohort = studies::read_cohort(path);
   studies::CohortOptions options;
@@ -103,6 +120,17 @@ void run_compare(const CompareOptions& o) {
   out.plots = o.plots;
   out.thesis_reference =
       is_bundled(o.input, studies::default_cohort_path()) && result.metric == "tf_axial_bw";
+  std::optional<studies::CohortSpm> spm;
+  if (o.spm) {
+    studies::CohortSpmOptions spm_options;
+    spm_options.nodes = o.spm_nodes;
+    spm_options.alpha = o.alpha;
+    spm_options.permutations = o.permutations;
+    spm_options.seed = o.seed;
+    spm_options.threads = o.threads;
+    spm = studies::run_cohort_spm(result, spm_options);
+    out.spm = &*spm;
+  }
   studies::write_cohort_outputs(result, o.output, out);
   if (o.quiet) return;
   std::cout << "jointload study compare: " << result.subjects.size() << " subjects in "
@@ -114,6 +142,20 @@ void run_compare(const CompareOptions& o) {
               << format_number(result.comparison.groups[g].mean) << '\n';
   if (result.comparison.two_groups)
     std::cout << "  Welch p = " << format_number(result.comparison.two_groups->welch.p) << '\n';
+  if (!spm) return;
+  const auto span_text = [&](const stats::Cluster& c, double p) {
+    const studies::ClusterSpan span = studies::cluster_span(spm->curves.x, c);
+    return format_number(span.start_deg) + " to " + format_number(span.end_deg) +
+           " deg, p = " + format_number(p);
+  };
+  std::cout << "  SPM " << spm->rft.field.test << " over " << format_number(spm->curves.x.front())
+            << "-" << format_number(spm->curves.x.back()) << " deg: RFT threshold "
+            << format_number(spm->rft.threshold) << ", permutation threshold "
+            << format_number(spm->permutation.threshold) << '\n';
+  for (const auto& c : spm->rft.clusters)
+    std::cout << "    RFT cluster " << span_text(c, c.p) << '\n';
+  for (const auto& c : spm->permutation.clusters)
+    std::cout << "    permutation cluster " << span_text(c, c.p) << '\n';
 }
 
 // ---- rollback ----
@@ -128,6 +170,7 @@ std::string default_rollback_subject() {
 }
 
 void run_rollback(const RollbackCliOptions& o) {
+  OutputFolder::require_usable(o.output);
   studies::RollbackOptions options;
   options.translations_mm = parse_mm_list(o.translations, "--translations");
   options.femur_shifts_mm = parse_mm_list(o.femur_shifts, "--femur-shift");
@@ -157,6 +200,7 @@ struct SampleCliOptions : CommonOptions {
 };
 
 void run_sample(const SampleCliOptions& o) {
+  OutputFolder::require_usable(o.output);
   const std::string path = o.input.empty() ? lowerlimb::default_subject_path() : o.input;
   const studies::SampleStudy study = studies::run_sample_study(path, o.frames, o.parameters);
   print_warnings(study.subject.name, study.run.result.warnings);
@@ -170,6 +214,46 @@ void run_sample(const SampleCliOptions& o) {
             << " frames, " << seconds_text(study.seconds) << " -> " << o.output << '\n';
 }
 
+// ---- sensitivity ----
+struct SensitivityCliOptions : CommonOptions {
+  std::size_t samples = 1000;
+  std::uint64_t seed = 1;
+  std::string distributions;
+  std::string parameters;
+};
+
+void run_sensitivity(const SensitivityCliOptions& o) {
+  studies::SensitivityOptions options;
+  options.samples = o.samples;
+  options.seed = o.seed;
+  options.threads = o.threads;
+  options.frames = o.frames;
+  options.distributions = o.distributions;
+  options.parameters_override = o.parameters;
+  const std::string path = o.input.empty() ? lowerlimb::default_subject_path() : o.input;
+  const studies::SensitivityResult result = studies::run_sensitivity_study(path, options);
+  studies::write_sensitivity_outputs(result, o.output, o.plots);
+  if (o.quiet) return;
+  std::cout << "jointload study sensitivity: " << result.subject.name << ", "
+            << result.samples.rows() << " samples of " << result.inputs.size() << " inputs, "
+            << seconds_text(result.seconds) << " on " << result.threads << " thread"
+            << (result.threads == 1 ? "" : "s") << " -> " << o.output << '\n';
+  for (const std::string& name : {std::string("tf_axial_bw"), std::string("quadriceps_bw")}) {
+    const std::size_t c = static_cast<std::size_t>(
+        std::find(result.curve_names.begin(), result.curve_names.end(), name) -
+        result.curve_names.begin());
+    const stats::RegressionRanking& r = result.rankings[c];
+    std::cout << "  peak " << name << ": mean "
+              << format_number(result.peak_distributions[c].summary.mean) << ", sd "
+              << format_number(result.peak_distributions[c].summary.sd) << "; R^2 "
+              << format_number(r.r_squared) << "; top inputs:";
+    for (std::size_t k = 0; k < std::min<std::size_t>(5, r.order.size()); ++k)
+      std::cout << (k ? "," : "") << ' ' << result.inputs[r.order[k]].name << " ("
+                << format_number(r.src[r.order[k]]) << ")";
+    std::cout << '\n';
+  }
+}
+
 void setup(CLI::App& command) {
   command.require_subcommand(1);
 
@@ -181,10 +265,23 @@ void setup(CLI::App& command) {
   c->add_option("--metric", compare->metric,
                 "loads column whose maximum per subject is compared (default: the cohort's, "
                 "tf_axial_bw)");
+  c->add_flag("--spm", compare->spm,
+              "also compare whole curves: SPM two-sample t (ANOVA F for 3+ groups) with random "
+              "field theory over a common flexion grid, checked by a permutation test");
+  c->add_option("--spm-nodes", compare->spm_nodes, "nodes of the common flexion grid (default 101)")
+      ->check(CLI::Range(2, 100000));
+  c->add_option("--alpha", compare->alpha, "SPM family-wise error rate (default 0.05)")
+      ->check(CLI::Range(1e-6, 0.5));
+  c->add_option("--permutations", compare->permutations,
+                "permutation test: at most this many relabellings; all when there are fewer "
+                "(default 10000)")
+      ->check(CLI::Range(100, 100000000));
+  c->add_option("--seed", compare->seed, "permutation test seed (default 1)");
   add_common(*c, *compare, true);
   c->footer(
       "Writes subjects.csv, stats.yaml (jointload stats keys), cohort_box and cohort_curves "
-      "figures\nand report.md.");
+      "figures\nand report.md; with --spm also curves_METRIC.csv (subject x node matrix), "
+      "spm.yaml and\nthe spm_METRIC and spm_METRIC_permutation figures.");
   c->callback([compare] { run_compare(*compare); });
 
   auto rollback = std::make_shared<RollbackCliOptions>();
@@ -216,11 +313,37 @@ void setup(CLI::App& command) {
   add_common(*s, *sample, false);
   s->footer("Writes loads.csv, loads.sto, summary.yaml, the figures and report.md.");
   s->callback([sample] { run_sample(*sample); });
+
+  auto sensitivity = std::make_shared<SensitivityCliOptions>();
+  sensitivity->frames = 51;
+  CLI::App* m = command.add_subcommand(
+      "sensitivity",
+      "Monte Carlo sensitivity of the inverse model to attachments, stiffnesses, reference "
+      "strains, contacts, patellar angles and segment parameters");
+  m->add_option("subject", sensitivity->input,
+                "subject YAML (default: the bundled sample normal subject)");
+  m->add_option("--samples", sensitivity->samples, "Monte Carlo samples (default 1000)")
+      ->check(CLI::Range(3, 10000000));
+  m->add_option(
+      "--distributions", sensitivity->distributions,
+      "input distributions YAML (default: the bundled data/sensitivity/outten2005_inputs.yaml, "
+      "whose header describes the format, the input names and their units)");
+  m->add_option("--seed", sensitivity->seed,
+                "random seed (default 1); same result for any --threads");
+  m->add_option("--parameters", sensitivity->parameters,
+                "parameter YAML deep-merged over the bundled defaults");
+  add_common(*m, *sensitivity, true);
+  m->footer(
+      "Writes samples.csv, peaks.yaml (peak distributions, standardised\n"
+      "regression ranking of the inputs), sensitivity_bands and tornado_* figures and report.md.");
+  m->callback([sensitivity] { run_sensitivity(*sensitivity); });
 }
 
 const bool registered = register_command(
-    "study", "studies: normal vs TKA comparison, rollback what-if sweep, sample-subject report", 50,
-    &setup);
+    "study",
+    "studies: normal vs TKA comparison, rollback what-if sweep, sample-subject report, Monte Carlo "
+    "sensitivity",
+    50, &setup);
 
 }  // namespace
 }  // namespace jointload::app

@@ -1,37 +1,124 @@
 #include "common/output.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
+#include <streambuf>
 
 #include "common/error.hpp"
+#include "common/interrupt_cleanup.hpp"
+#include "common/parallel.hpp"
 
 namespace jointload {
 
-AtomicFile::AtomicFile(std::filesystem::path path)
-    : path_(std::move(path)), partial_(path_.string() + ".partial") {
-  out_.open(partial_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw InputError(location(path_.string()) + "cannot write file");
+namespace {
+
+// The process's umask, read once before main (umask() both reads and sets it, which is not safe
+// once threads run): temporary files get the mode an ordinary file would have.
+const mode_t kUmask = [] {
+  const mode_t mask = ::umask(077);
+  ::umask(mask);
+  return mask;
+}();
+
+// An output stream buffer over a file descriptor (std::ofstream cannot adopt one).
+class FdBuffer : public std::streambuf {
+ public:
+  explicit FdBuffer(int fd) : fd_(fd), buffer_(1 << 16) {
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+  }
+  ~FdBuffer() override = default;
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!flush_buffer()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return flush_buffer() ? 0 : -1; }
+
+ private:
+  bool flush_buffer() {
+    const char* p = pbase();
+    while (p < pptr()) {
+      const ssize_t n = ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return false;
+      p += n;
+    }
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+    return true;
+  }
+  int fd_;
+  std::vector<char> buffer_;
+};
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
+  const std::filesystem::path parent = path_.parent_path();
+  const std::string prefix = temporary_prefix(path_);
+  remove_left_by_dead_processes(parent, prefix);
+  std::string pattern =
+      (parent / (prefix + std::to_string(static_cast<long>(::getpid())) + "-XXXXXX")).string();
+  const std::unique_lock<std::recursive_mutex> hold = defer_interrupts();  // created = registered
+  fd_ = ::mkostemp(pattern.data(), O_CLOEXEC);
+  if (fd_ < 0)
+    throw InputError(location(path_.string()) + "cannot write file: " + std::strerror(errno));
+  temporary_ = pattern;
+  remove_on_interrupt(temporary_);
+  ::fchmod(fd_, 0666 & ~kUmask);  // mkstemp creates 0600
+  buffer_ = std::make_unique<FdBuffer>(fd_);
+  out_.rdbuf(buffer_.get());
 }
 
 AtomicFile::~AtomicFile() {
-  if (!committed_) {
-    out_.close();
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_ && !temporary_.empty()) {
     std::error_code ignored;
-    std::filesystem::remove(partial_, ignored);
+    std::filesystem::remove(temporary_, ignored);
+    keep_on_interrupt(temporary_);
   }
 }
 
 void AtomicFile::commit() {
   out_.flush();
-  if (!out_) throw InputError(location(path_.string()) + "write failed");
-  out_.close();
-  std::filesystem::rename(partial_, path_);
+  const bool closed = ::close(fd_) == 0;
+  fd_ = -1;
+  if (!out_ || !closed) throw InputError(location(path_.string()) + "write failed");
+  const std::unique_lock<std::recursive_mutex> hold = defer_interrupts();
+  if (::rename(temporary_.c_str(), path_.c_str()) != 0)
+    throw InputError(location(path_.string()) +
+                     "cannot rename into place: " + std::strerror(errno));
   committed_ = true;
+  keep_on_interrupt(temporary_);
+}
+
+void refuse_output_over_input(const std::filesystem::path& output,
+                              const std::filesystem::path& input) {
+  if (output.empty() || input.empty()) return;
+  std::error_code ec;
+  const std::filesystem::path out = std::filesystem::weakly_canonical(output, ec);
+  const std::filesystem::path in = std::filesystem::weakly_canonical(input, ec);
+  std::error_code missing;
+  const bool same = out == in || std::filesystem::equivalent(output, input, missing);
+  if (same)
+    throw InputError(location(output.string(), 0, "-o") + "is an input of this run (" +
+                     input.string() + "); writing it would destroy the input, choose another " +
+                     "output file");
 }
 
 void NumericTable::add_row(std::vector<double> row) {
@@ -47,7 +134,7 @@ std::vector<double> NumericTable::column(const std::string& name) const {
     for (const auto& row : rows) out.push_back(row[c]);
     return out;
   }
-  throw std::out_of_range("no column '" + name + "'");
+  throw InputError("missing column '" + name + "'");  // the same error as Table::require_column
 }
 
 std::string format_number(double value) {
@@ -111,15 +198,63 @@ std::string storage_label(const std::string& text) {
   return out;
 }
 
-void write_rows(std::ostream& out, const NumericTable& table, char delimiter) {
-  for (std::size_t c = 0; c < table.columns.size(); ++c)
-    out << (c ? std::string(1, delimiter) : "") << table.columns[c];
-  out << '\n';
-  for (const auto& row : table.rows) {
-    for (std::size_t c = 0; c < row.size(); ++c)
-      out << (c ? std::string(1, delimiter) : "") << format_number(row[c]);
-    out << '\n';
+// format_number's text appended to `out` without a temporary string.
+void append_number(std::string& out, double value) {
+  if (value == 0.0) {
+    out.push_back('0');
+    return;
   }
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  out.append(buffer, result.ptr);
+}
+
+// The rows as text in blocks of consecutive rows, formatted on every core (a 100,000-frame run is
+// some 7 million numbers per file, and formatting them was most of the run's time). The blocks
+// are the same bytes whatever the thread count.
+std::vector<std::string> formatted_rows(const NumericTable& table, char delimiter) {
+  constexpr std::size_t kRowsPerBlock = 2048;
+  const std::size_t rows = table.rows.size();
+  std::vector<std::string> blocks((rows + kRowsPerBlock - 1) / kRowsPerBlock);
+  parallel_for(blocks.size(), 0, [&](std::size_t b) {
+    std::string& text = blocks[b];
+    const std::size_t last = std::min(rows, (b + 1) * kRowsPerBlock);
+    for (std::size_t r = b * kRowsPerBlock; r < last; ++r) {
+      const std::vector<double>& row = table.rows[r];
+      for (std::size_t c = 0; c < row.size(); ++c) {
+        if (c) text.push_back(delimiter);
+        append_number(text, row[c]);
+      }
+      text.push_back('\n');
+    }
+  });
+  return blocks;
+}
+
+void write_header_and_rows(std::ostream& out, const std::vector<std::string>& columns,
+                           const std::vector<std::string>& blocks, char delimiter) {
+  std::string header;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (c) header.push_back(delimiter);
+    header += columns[c];
+  }
+  header.push_back('\n');
+  out.write(header.data(), static_cast<std::streamsize>(header.size()));
+  for (const std::string& block : blocks)
+    out.write(block.data(), static_cast<std::streamsize>(block.size()));
+}
+
+std::vector<std::string> storage_labels(const NumericTable& table, const std::string& time_column) {
+  std::vector<std::string> labels = table.columns;
+  for (auto& column : labels) column = column == time_column ? "time" : storage_label(column);
+  return labels;
+}
+
+void write_storage_header(std::ostream& out, const NumericTable& table, const std::string& name,
+                          bool in_degrees) {
+  out << storage_name_line(name) << "\nversion=1\nnRows=" << table.rows.size()
+      << "\nnColumns=" << table.columns.size() << "\ninDegrees=" << (in_degrees ? "yes" : "no")
+      << "\nendheader\n";
 }
 
 }  // namespace
@@ -150,22 +285,32 @@ void require_finite(double value, const std::string& what) {
 
 void write_csv(const std::filesystem::path& path, const NumericTable& table) {
   AtomicFile file(path);
-  write_rows(file.stream(), table, ',');
+  write_header_and_rows(file.stream(), table.columns, formatted_rows(table, ','), ',');
   file.commit();
 }
 
 void write_sto(const std::filesystem::path& path, const NumericTable& table,
                const std::string& name, const std::string& time_column, bool in_degrees) {
-  NumericTable renamed = table;
-  for (auto& column : renamed.columns)
-    column = column == time_column ? "time" : storage_label(column);
   AtomicFile file(path);
-  auto& out = file.stream();
-  out << storage_name_line(name) << "\nversion=1\nnRows=" << table.rows.size()
-      << "\nnColumns=" << table.columns.size() << "\ninDegrees=" << (in_degrees ? "yes" : "no")
-      << "\nendheader\n";
-  write_rows(out, renamed, '\t');
+  write_storage_header(file.stream(), table, name, in_degrees);
+  write_header_and_rows(file.stream(), storage_labels(table, time_column),
+                        formatted_rows(table, '\t'), '\t');
   file.commit();
+}
+
+void write_csv_and_sto(const std::filesystem::path& csv_path, const std::filesystem::path& sto_path,
+                       const NumericTable& table, const std::string& name,
+                       const std::string& time_column, bool in_degrees) {
+  std::vector<std::string> blocks = formatted_rows(table, ',');
+  AtomicFile csv(csv_path);
+  write_header_and_rows(csv.stream(), table.columns, blocks, ',');
+  csv.commit();
+  // A number's text holds no comma, so the .sto body is the CSV's with tabs.
+  for (std::string& block : blocks) std::replace(block.begin(), block.end(), ',', '\t');
+  AtomicFile sto(sto_path);
+  write_storage_header(sto.stream(), table, name, in_degrees);
+  write_header_and_rows(sto.stream(), storage_labels(table, time_column), blocks, '\t');
+  sto.commit();
 }
 
 void ensure_directory(const std::filesystem::path& folder) {

@@ -8,7 +8,7 @@
 
 #include "common/error.hpp"
 #include "common/table.hpp"
-#include "common/yaml_file.hpp"
+#include "common/yaml_reader.hpp"
 #include "kinematics_input/rigid_fit.hpp"
 
 namespace jointload::kin {
@@ -90,9 +90,12 @@ class MapReader {
   void finish() const {
     for (const auto& kv : node_) {
       const std::string key = kv.first.as<std::string>();
-      if (!read_.count(key))
-        fail(field(key), kv.first,
-             "unknown key (misspelt? see kinematics_input/mocap_subject.hpp)");
+      if (read_.count(key)) continue;
+      const std::string near =
+          closest_name(key, std::vector<std::string>(read_.begin(), read_.end()));
+      fail(field(key), kv.first,
+           near.empty() ? "unknown key (see kinematics_input/mocap_subject.hpp)"
+                        : "unknown key (did you mean '" + near + "'?)");
     }
   }
   const std::string& source() const { return source_; }
@@ -164,7 +167,7 @@ const char* to_string(AnklePlacement p) {
 }
 
 MocapSubject parse_mocap_subject(const std::string& yaml_text, const std::string& source) {
-  const YAML::Node root = parse_yaml(yaml_text, source);
+  const YAML::Node root = YamlDocument::parse(yaml_text, source).root().raw();
   MapReader in(source, root, "");
   MocapSubject s;
   s.source_file = source;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "lowerlimb/forward_impact.hpp"
 #include "lowerlimb/forward_knee_model.hpp"
 #include "lowerlimb/forward_pulse.hpp"
 #include "numerics/newmark.hpp"
@@ -21,21 +22,37 @@ enum class StopRule {
   EndTime,       // run to end_time_s
 };
 
+enum class Integrator {
+  Newmark,           // the report's constant-average-acceleration rule (no numerical damping)
+  GeneralizedAlpha,  // numerics::generalized_alpha(rho_infinity)
+  Hht,               // numerics::hht_alpha(hht_alpha)
+};
+
 struct ForwardCase {
   std::string source;      // file the case came from (messages)
   ForwardKneeModel model;  // slack lengths are set by run_forward from the start pose
   double initial_xc_m = -0.042;
   double initial_xpc_m = 0.025;
   LoadPulse pulse;
-  bool unilateral_contact = false;  // stop when the contact would have to pull (N < 0)
+  bool unilateral_contact = false;  // the contact cannot pull (N < 0): stop, or separate
+  // With unilateral_contact (YAML `contact: separating`): instead of stopping, the tibia flies
+  // free when the contact would pull and re-contacts by `impact` (forward_impact.hpp).
+  bool separation = false;
+  ImpactModel impact;
   double dt_s = 1e-4;
-  numerics::NewmarkOptions newton;
+  numerics::NewmarkOptions newton;              // tolerances and the integrator's parameters
+  Integrator integrator = Integrator::Newmark;  // what set newton's beta, gamma, alpha_m, alpha_f
+  double rho_infinity = 1.0;                    // GeneralizedAlpha
+  double hht_alpha = 0.0;                       // Hht
   StopRule stop_rule = StopRule::TurningPoint;
   double turning_point_after_s = 0.05;
   double end_time_s = 2.0;  // EndTime: the end; TurningPoint: a cap (stop reason "end_time")
   // Optional (NaN = none): stop once the flexion angle falls below -limit (hyperextension). The
   // report allowed "up to 6 deg of hyperextension ... for illustrative purposes" (p. 118).
   double hyperextension_limit_deg = std::numeric_limits<double>::quiet_NaN();
+  // Programmatic only (no YAML key): also fill ForwardRun::ligament_lengths, a second table per
+  // step that no output file uses (off: one allocation a step less).
+  bool record_ligament_lengths = false;
 };
 
 // Reads a case YAML; every missing or malformed field is an InputError naming the file, the line

@@ -8,14 +8,31 @@
 //   3: x0 + (T rho'_C)_x - xc          (compatibility, rho'_C = (x'c, f2(x'c)))
 //   4: y0 + (T rho'_C)_y - f1(xc)
 //   5: sin a (1 + P Q) - cos a (P - Q) (colinear normals)
+// Separated (free flight, unilateral contact with separation, lowerlimb/forward_run.hpp): N = 0
+// and lambda[2] is the gap g >= 0 along the femur's outward normal m between the closest points
+// instead: rows 3-4 become r0 + T rho'_C - (xc, f1(xc)) - g m = 0 and row 5 is unchanged, so
+// (xc, x'c) stay the points with colinear normals (the contact-to-be) and g their distance.
 // JNTMDL iterates 22 unknowns (adding insertion coordinates, normals, surface heights and
 // slopes as auxiliary variables); eliminating them gives exactly this 6 x 6 system.
+#include <ceres/jet.h>
 #include <Eigen/Dense>
+
+#include <cmath>
 
 #include "lowerlimb/forward_knee_model.hpp"
 #include "lowerlimb/forward_pulse.hpp"
 
 namespace jointload::lowerlimb {
+
+// sin and cos of one angle with one libm sincos (Jets: both derivatives from the same pair).
+inline void sin_cos(double x, double& s, double& c) { ::sincos(x, &s, &c); }
+template <int N>
+void sin_cos(const ceres::Jet<double, N>& x, ceres::Jet<double, N>& s, ceres::Jet<double, N>& c) {
+  double sv, cv;
+  ::sincos(x.a, &sv, &cv);
+  s = ceres::Jet<double, N>(sv, cv * x.v);
+  c = ceres::Jet<double, N>(cv, -sv * x.v);
+}
 
 struct KneeContactSystem {
   static constexpr int kDynamic = 3;
@@ -24,21 +41,22 @@ struct KneeContactSystem {
 
   const ForwardKneeModel* model = nullptr;
   const LoadPulse* pulse = nullptr;
+  bool separated = false;  // lambda[2]: contact force N (false) or gap g (true)
 
   template <class T>
   void residual(const Eigen::Matrix<T, 3, 1>& q, const Eigen::Matrix<T, 3, 1>& /*qd*/,
                 const Eigen::Matrix<T, 3, 1>& qdd, const Eigen::Matrix<T, 3, 1>& lambda, double t,
                 Eigen::Matrix<T, 6, 1>& r) const {
-    using std::cos;
-    using std::sin;
     using std::sqrt;
     const T& x0 = q[0];
     const T& y0 = q[1];
     const T& alpha = q[2];
     const T& xc = lambda[0];
     const T& xpc = lambda[1];
-    const T& normal = lambda[2];
-    const T c = cos(alpha), s = sin(alpha);
+    const T normal = separated ? T(0.0) : lambda[2];
+    const T gap = separated ? lambda[2] : T(0.0);
+    T s, c;
+    sin_cos(alpha, s, c);
 
     const T f1 = model->femur_profile.value(xc);
     const T p = model->femur_profile.slope(xc);
@@ -61,14 +79,16 @@ struct KneeContactSystem {
       sum_fy += force.y();
       sum_moment += arm_x * force.y() - arm_y * force.x();
     }
-    const Eigen::Matrix<T, 2, 1> applied = pulse->force(t, alpha);
+    const double shape = pulse->shape_at(t);  // once: force and moment share it
+    const double push = pulse->amplitude_N * shape;
+    const Eigen::Matrix<T, 2, 1> applied(-push * c, -push * s);  // LoadPulse::force
 
     r[0] = model->tibia_mass_kg * qdd[0] - applied.x() - contact_x - sum_fx;
     r[1] = model->tibia_mass_kg * qdd[1] - applied.y() - contact_y - sum_fy;
-    r[2] = model->tibia_inertia_kgm2 * qdd[2] - pulse->moment(t) -
+    r[2] = model->tibia_inertia_kgm2 * qdd[2] - pulse->moment_Nm * shape -
            (arm_cx * contact_y - arm_cy * contact_x) - sum_moment;
-    r[3] = x0 + arm_cx - xc;
-    r[4] = y0 + arm_cy - f1;
+    r[3] = x0 + arm_cx - xc + gap * p * inv_norm;
+    r[4] = y0 + arm_cy - f1 - gap * inv_norm;
     r[5] = s * (T(1.0) + p * qs) - c * (p - qs);
   }
 

@@ -18,8 +18,18 @@ std::string summary_yaml(const ForwardCase& c, const ForwardRun& run) {
       << ", amplitude_N: " << num(c.pulse.amplitude_N)
       << ", duration_s: " << num(c.pulse.duration_s) << ", moment_Nm: " << num(c.pulse.moment_Nm)
       << "}\n";
-  out << "contact: " << (c.unilateral_contact ? "unilateral" : "bilateral") << "\n";
+  out << "contact: "
+      << (c.separation           ? "separating"
+          : c.unilateral_contact ? "unilateral"
+                                 : "bilateral")
+      << "\n";
   out << "dt_s: " << num(c.dt_s) << "\n";
+  out << "integrator: "
+      << (c.integrator == Integrator::GeneralizedAlpha
+              ? "{name: generalized_alpha, rho_infinity: " + num(c.rho_infinity) + "}"
+          : c.integrator == Integrator::Hht ? "{name: hht, hht_alpha: " + num(c.hht_alpha) + "}"
+                                            : std::string("{name: newmark}"))
+      << "\n";
   out << "hyperextension_limit_deg: "
       << (std::isnan(c.hyperextension_limit_deg) ? std::string("null")
                                                  : num(c.hyperextension_limit_deg))
@@ -38,9 +48,31 @@ std::string summary_yaml(const ForwardCase& c, const ForwardRun& run) {
   out << "peak_contact_N: " << num(s.peak_contact_N) << "\n";
   out << "min_contact_N: " << num(s.min_contact_N) << "\n";
   out << "max_energy_drift_pct: " << num(s.max_drift_pct) << "\n";
-  out << "mean_newton_iterations: " << num(s.mean_iterations) << "\n";
+  out << "mean_newton_iterations: " << num(s.mean_iterations)
+      << "   # corrections per step, with a reused Newton matrix or a fresh one\n";
+  out << "mean_jacobians: " << num(s.mean_jacobians) << "   # fresh Newton matrices per step\n";
   out << "steps: " << s.steps << "\n";
   out << "halved_steps: " << s.halved_steps << "\n";
+  if (c.separation) {
+    out << "impact_law: {law: " << impact_law_name(c.impact.law)
+        << ", restitution: " << num(c.impact.restitution)
+        << ", hunt_crossley_alpha_s_per_m: " << num(c.impact.hunt_crossley_alpha_s_per_m)
+        << ", capture_speed_m_per_s: " << num(c.impact.capture_speed_m_per_s) << "}\n";
+    out << "lift_offs: " << s.lift_offs << "\n";
+    out << "flight_time_s: " << num(s.flight_time_s) << "\n";
+    out << "max_gap_m: " << num(s.max_gap_m) << "\n";
+    out << "energy_lost_J: " << num(s.energy_lost_J) << "\n";
+    out << "impacts:";
+    if (run.impacts.empty()) out << " []";
+    out << "\n";
+    for (const ImpactRecord& i : run.impacts)
+      out << "  - {t_s: " << num(i.t_s)
+          << ", approach_speed_m_per_s: " << num(i.approach_speed_m_per_s)
+          << ", restitution: " << num(i.restitution)
+          << ", effective_mass_kg: " << num(i.effective_mass_kg)
+          << ", energy_lost_J: " << num(i.energy_lost_J)
+          << ", captured: " << (i.captured ? "true" : "false") << "}\n";
+  }
   return out.str();
 }
 

@@ -39,6 +39,13 @@ void write_audit_csv(const std::filesystem::path& path, const NumericTable& tabl
 void write_run_outputs(const model::RunResult& result, const RunOutputInfo& info,
                        const std::filesystem::path& folder) {
   const NumericTable loads = result.table();
+  // No result file holds a non-finite number: an overflow is an error naming frame and quantity.
+  require_finite(loads, "loads");
+  if (!result.audit_bodies.columns.empty()) {
+    require_finite(result.audit_bodies, "audit_bodies");
+    require_finite(result.audit_loads, "audit_loads");
+  }
+  require_finite(result.max_condition_estimate, "largest condition estimate");
   std::vector<std::vector<double>> located;
   for (const std::string& name : info.located_by) located.push_back(loads.column(name));
   YamlWriter y;
@@ -50,6 +57,17 @@ void write_run_outputs(const model::RunResult& result, const RunOutputInfo& info
   y.key("frames").value(result.frames);
   y.key("max_condition_estimate").value(result.max_condition_estimate);
   y.key("warnings").value(result.warnings.size());
+  if (result.has_column("tf_lift_off")) {
+    // Compartment lift-off (lowerlimb/compartment_split.hpp): frames where a contact would pull.
+    const std::vector<double> code = result.column("tf_lift_off");
+    std::size_t medial = 0, lateral = 0;
+    for (const double c : code) {
+      medial += (static_cast<int>(c) & 1) != 0;
+      lateral += (static_cast<int>(c) & 2) != 0;
+    }
+    y.key("lift_off_frames_medial").value(medial);
+    y.key("lift_off_frames_lateral").value(lateral);
+  }
   y.key("columns").begin_map();
   for (const model::OutputColumn& c : result.schema.columns) {
     y.key(c.name).begin_flow_map().key("unit").value(c.unit);
@@ -81,8 +99,8 @@ void write_run_outputs(const model::RunResult& result, const RunOutputInfo& info
   }
   y.end_map();
   y.end_map();
-  write_csv(folder / "loads.csv", loads);
-  write_sto(folder / "loads.sto", loads, info.sto_name, info.time_column, info.time_in_degrees);
+  write_csv_and_sto(folder / "loads.csv", folder / "loads.sto", loads, info.sto_name,
+                    info.time_column, info.time_in_degrees);
   {
     AtomicFile file(folder / "summary.yaml");
     file.stream() << y.text();

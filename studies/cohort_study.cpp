@@ -1,20 +1,20 @@
 #include "studies/cohort_study.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/output_folder.hpp"
 #include "common/parallel.hpp"
 #include "common/peaks.hpp"
 #include "common/progress.hpp"
 #include "common/table.hpp"
-#include "common/yaml_file.hpp"
+#include "common/yaml_reader.hpp"
 #include "lowerlimb/inverse_run.hpp"
 #include "report/report.hpp"
+#include "studies/cohort_spm.hpp"
 #include "studies/sample_study.hpp"
 
 namespace jointload::studies {
@@ -22,19 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-long line_of(const YAML::Node& node) { return node.IsDefined() ? node.Mark().line + 1 : 0; }
-
 std::string resolve(const fs::path& folder, const std::string& path) {
   const fs::path p(path);
   if (p.is_absolute() || folder.empty()) return p.lexically_normal().string();
   return (folder / p).lexically_normal().string();
-}
-
-std::string scalar_text(const std::string& source, const YAML::Node& node,
-                        const std::string& field) {
-  if (!node.IsScalar() || node.as<std::string>().empty())
-    throw InputError(location(source, line_of(node), field) + "expected a non-empty text value");
-  return node.as<std::string>();
 }
 
 // A CSV table of text cells (subjects.csv has names and numbers). Cells holding a comma, a quote
@@ -77,77 +68,59 @@ std::string without_unit(const std::string& label) {
   return open == std::string::npos || label.back() != ')' ? label : label.substr(0, open);
 }
 
-double scalar_number(const std::string& source, const YAML::Node& node, const std::string& field) {
-  double value = 0.0;
-  if (!node.IsScalar() || !parse_double(node.as<std::string>(), value))
-    throw InputError(location(source, line_of(node), field) + "expected a finite number");
-  return value;
-}
-
 }  // namespace
 
 Cohort read_cohort(const std::string& path) {
-  const YAML::Node root = load_yaml_file(path);
-  if (!root.IsMap()) throw InputError(location(path) + "expected a YAML mapping of fields");
+  const YamlDocument doc = YamlDocument::load(path);
+  const YamlNode root = doc.root();
+  if (!root.is_map()) root.fail("expected a YAML mapping of fields");
   const fs::path folder = fs::path(path).parent_path();
   Cohort cohort;
   cohort.source_file = path;
 
-  const YAML::Node name = root["name"];
-  if (!name.IsDefined() || name.IsNull()) throw InputError(location(path, 0, "name") + "missing");
-  cohort.name = scalar_text(path, name, "name");
-  if (const YAML::Node d = root["description"]; d.IsDefined() && !d.IsNull())
-    cohort.description = scalar_text(path, d, "description");
-  if (const YAML::Node m = root["metric"]; m.IsDefined() && !m.IsNull())
-    cohort.metric = scalar_text(path, m, "metric");
-  if (const YAML::Node r = root["flexion_range_deg"]; r.IsDefined() && !r.IsNull()) {
-    if (!r.IsSequence() || r.size() != 2)
-      throw InputError(location(path, line_of(r), "flexion_range_deg") +
-                       "expected [min, max] in degrees");
-    cohort.flexion_min_deg = scalar_number(path, r[0], "flexion_range_deg");
-    cohort.flexion_max_deg = scalar_number(path, r[1], "flexion_range_deg");
-    if (!(cohort.flexion_min_deg < cohort.flexion_max_deg))
-      throw InputError(location(path, line_of(r), "flexion_range_deg") + "min must be below max");
+  const auto non_empty_text = [](const YamlNode& node) {
+    const std::string text = node.text();
+    if (text.empty()) node.fail("expected a non-empty text value");
+    return text;
+  };
+  cohort.name = non_empty_text(root.child("name"));
+  if (const auto d = root.optional("description")) cohort.description = non_empty_text(*d);
+  if (const auto m = root.optional("metric")) cohort.metric = non_empty_text(*m);
+  if (const auto r = root.optional("flexion_range_deg")) {
+    if (!r->is_sequence() || r->size() != 2) r->fail("expected [min, max] in degrees");
+    cohort.flexion_min_deg = r->at(0).number();
+    cohort.flexion_max_deg = r->at(1).number();
+    if (!(cohort.flexion_min_deg < cohort.flexion_max_deg)) r->fail("min must be below max");
   }
 
-  const YAML::Node groups = root["groups"];
-  if (!groups.IsDefined() || groups.IsNull())
-    throw InputError(location(path, 0, "groups") + "missing");
-  if (!groups.IsMap())
-    throw InputError(location(path, line_of(groups), "groups") +
-                     "expected a mapping of group name to a list of subject YAML files");
+  const YamlNode groups = root.child("groups");
+  if (!groups.is_map())
+    groups.fail("expected a mapping of group name to a list of subject YAML files");
   std::set<std::string> seen_files;
-  for (const auto& entry : groups) {
+  for (const auto& [name, list] : groups.entries()) {
     CohortGroup group;
-    group.name = scalar_text(path, entry.first, "groups");
-    const std::string field = "groups." + group.name;
-    const YAML::Node list = entry.second;
-    if (!list.IsSequence() || list.size() == 0)
-      throw InputError(location(path, line_of(list), field) +
-                       "expected a non-empty list of subject YAML files");
-    for (const YAML::Node& item : list) {
-      const std::string file = resolve(folder, scalar_text(path, item, field));
+    group.name = name;
+    if (group.name.empty()) groups.fail("a group name is empty");
+    if (!list.is_sequence() || list.size() == 0)
+      list.fail("expected a non-empty list of subject YAML files");
+    for (const YamlNode& item : list.items()) {
+      const std::string file = resolve(folder, non_empty_text(item));
       // error_code overloads: a name the file system refuses (too long, say) is a missing file.
       std::error_code error;
       if (!fs::is_regular_file(file, error))
-        throw InputError(location(path, line_of(item), field) + "subject file '" + file +
-                         "' does not exist");
+        item.fail("subject file '" + file + "' does not exist");
       const fs::path canonical = fs::weakly_canonical(file, error);
-      if (error)
-        throw InputError(location(path, line_of(item), field) + "subject file '" + file +
-                         "' cannot be resolved: " + error.message());
+      if (error) item.fail("subject file '" + file + "' cannot be resolved: " + error.message());
       if (!seen_files.insert(canonical.string()).second)
-        throw InputError(location(path, line_of(item), field) + "subject file '" + file +
-                         "' is listed twice");
+        item.fail("subject file '" + file + "' is listed twice");
       group.subject_files.push_back(file);
     }
     if (group.subject_files.size() < 2)
-      throw InputError(location(path, line_of(list), field) +
-                       "a group needs at least 2 subjects for the statistics");
+      list.fail("a group needs at least 2 subjects for the statistics");
     cohort.groups.push_back(std::move(group));
   }
-  if (cohort.groups.size() < 2)
-    throw InputError(location(path, line_of(groups), "groups") + "at least 2 groups are needed");
+  if (cohort.groups.size() < 2) groups.fail("at least 2 groups are needed");
+  doc.check_unknown_keys();
   return cohort;
 }
 
@@ -277,9 +250,13 @@ std::string metric_label(const std::string& column) {
   return column;
 }
 
-void write_cohort_outputs(const CohortResult& result, const fs::path& folder,
+void write_cohort_outputs(const CohortResult& result, const fs::path& destination,
                           const CohortOutputOptions& options) {
-  ensure_directory(folder);
+  OutputFolder out(destination);  // the whole set appears at once on commit()
+  out.protect_input(result.cohort.source_file);
+  for (const CohortSubjectResult& s : result.subjects)
+    for (const std::string& f : s.input_files) out.protect_input(f);
+  const fs::path& folder = out.staging();
   const stats::GroupComparison& comparison = result.comparison;
   const std::string& metric = result.metric;
 
@@ -357,8 +334,15 @@ void write_cohort_outputs(const CohortResult& result, const fs::path& folder,
     plot::BoxFigure box;
     box.title = "Maximum " + plain_lower_first(without_unit(label)) + " by group";
     box.y_label = "Maximum " + plain_lower_first(label);
-    box.caption = "Maximum of " + metric + " per subject over " + range_text +
-                  " of the deep knee bend (Outten 2005 Fig 3.13).";
+    box.caption =
+        "Maximum of " + metric + " per subject over " + range_text +
+        " of the deep knee bend (Outten 2005 Fig 3.13). " +
+        (comparison.two_groups
+             ? "Welch t-test p = " + format_number(comparison.two_groups->welch.p) +
+                   " (Mann-Whitney U p = " + format_number(comparison.two_groups->mann_whitney.p) +
+                   ")."
+             : "Kruskal-Wallis p = " + format_number(comparison.kruskal.p) +
+                   ", ANOVA p = " + format_number(comparison.anova.p) + ".");
     const stats::NamedGroups groups = metric_groups(result);
     for (std::size_t g = 0; g < groups.names.size(); ++g)
       box.groups.push_back({groups.names[g], groups.values[g]});
@@ -369,19 +353,19 @@ void write_cohort_outputs(const CohortResult& result, const fs::path& folder,
     curves.caption = "One curve per subject over " + range_text +
                      "; signs as in lowerlimb/conventions.hpp (tf_axial: + compression).";
     curves.panel_columns = static_cast<int>(std::min<std::size_t>(comparison.names.size(), 3));
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    // Legend entries: the subject names without the prefix every subject shares ("cohort_").
+    std::size_t prefix = result.subjects.empty() ? 0 : result.subjects.front().name.size();
+    for (const CohortSubjectResult& s : result.subjects) {
+      std::size_t k = 0;
+      while (k < prefix && k < s.name.size() && s.name[k] == result.subjects.front().name[k]) ++k;
+      prefix = k;
+    }
     for (const std::string& g : comparison.names) {
       plot::Panel& panel = curves.add_panel("Flexion angle (deg)", label, g);
       std::vector<const CohortSubjectResult*> members;
       for (const CohortSubjectResult& s : result.subjects)
         if (s.group == g) members.push_back(&s);
-      // Legend entries without the group's common name prefix ("cohort_tka_03" -> "03").
-      std::size_t prefix = members.empty() ? 0 : members.front()->name.size();
-      for (const CohortSubjectResult* s : members) {
-        std::size_t k = 0;
-        while (k < prefix && k < s->name.size() && s->name[k] == members.front()->name[k]) ++k;
-        prefix = k;
-      }
-      double low = std::numeric_limits<double>::infinity(), high = -low;
       for (const CohortSubjectResult* s : members) {
         const std::string short_name = s->name.substr(std::min(prefix, s->name.size()));
         panel.add_series(short_name.empty() ? s->name : short_name, s->flexion_deg,
@@ -391,18 +375,23 @@ void write_cohort_outputs(const CohortResult& result, const fs::path& folder,
           high = std::max(high, v);
         }
       }
-      // Head room above the curves for the legend.
-      if (std::isfinite(low) && std::isfinite(high) && high > low)
-        panel.y_range = plot::AxisRange{low - 0.05 * (high - low), high + 0.45 * (high - low)};
     }
+    // One y axis for every group, with head room above the curves for the legend.
+    if (std::isfinite(low) && std::isfinite(high) && high > low)
+      for (plot::Panel& panel : curves.panels)
+        panel.y_range = plot::AxisRange{low - 0.05 * (high - low), high + 0.6 * (high - low)};
     run_report.add_figure(plot::write_figure(curves, folder / "cohort_curves", options.figure));
   }
+  if (options.spm)
+    write_cohort_spm_outputs(*options.spm, metric, folder, options.plots, options.figure,
+                             run_report);
   run_report.add_output(folder / "subjects.csv", "maximum of the metric per subject");
   run_report.add_output(folder / "stats.yaml", "group statistics and tests (jointload stats keys)");
   run_report.add_note(
       "Statistics: studies/statistics.hpp (sd with n - 1; two-sided p; Welch-Satterthwaite df; "
       "Kruskal-Wallis with tie correction). Two groups compare first minus second.");
   run_report.write(folder);
+  out.commit();
 }
 
 }  // namespace jointload::studies

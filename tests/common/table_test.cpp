@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -51,13 +52,53 @@ TEST(Output, NumbersRoundTripAndFilesAreAtomic) {
     f.stream() << "half";
   }  // not committed
   EXPECT_FALSE(std::filesystem::exists(dir / "never.csv"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "never.csv.partial"));
+  EXPECT_TRUE(std::filesystem::is_empty(dir));  // no temporary file left
   NumericTable table{{"t_s", "x_m"}, {}};
   table.add_row({0.0, 1.5});
   write_sto(dir / "a.sto", table, "test", "t_s", false);
   const Table back_table = parse_csv(read_text_file((dir / "a.sto").string()).substr(0), "a.sto");
   EXPECT_FALSE(back_table.columns.empty());
   std::filesystem::remove_all(dir);
+}
+
+// Formatting once for both files (write_csv_and_sto), in blocks on every core, gives the bytes
+// of the separate writers, over several blocks and for a run of one row.
+TEST(Output, CsvAndStoFromOneFormattingEqualTheSeparateWriters) {
+  const auto dir = std::filesystem::temp_directory_path() / "jointload_output_blocks_test";
+  ensure_directory(dir);
+  for (const std::size_t rows : {std::size_t{1}, std::size_t{5000}}) {
+    NumericTable table{{"t_s", "x m", "y_N"}, {}};
+    for (std::size_t r = 0; r < rows; ++r)
+      table.add_row({r * 0.01, std::sin(double(r)) * 1e-7, -1.0 / (1.0 + r)});
+    write_csv(dir / "a.csv", table);
+    write_sto(dir / "a.sto", table, "run", "t_s", true);
+    write_csv_and_sto(dir / "b.csv", dir / "b.sto", table, "run", "t_s", true);
+    EXPECT_EQ(read_text_file((dir / "a.csv").string()), read_text_file((dir / "b.csv").string()));
+    EXPECT_EQ(read_text_file((dir / "a.sto").string()), read_text_file((dir / "b.sto").string()));
+    const Table back = read_csv((dir / "b.csv").string());
+    ASSERT_EQ(back.rows(), rows);
+    EXPECT_EQ(back.numbers("y_N")[rows - 1], table.rows[rows - 1][2]);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// Issue 16: a missing column is one exception type and message, whichever table it is asked of.
+TEST(Output, AMissingColumnIsTheSameInputErrorForEveryTable) {
+  NumericTable numbers{{"t_s", "x_m"}, {}};
+  numbers.add_row({0.0, 1.5});
+  EXPECT_EQ(numbers.column("x_m"), std::vector<double>{1.5});
+  const Table text = parse_csv("t_s,x_m\n0,1.5\n", "t.csv");
+  for (const auto& ask : std::vector<std::function<void()>>{[&] { numbers.column("y_m"); },
+                                                            [&] { text.numbers("y_m"); }}) {
+    try {
+      ask();
+      ADD_FAILURE() << "no error for a missing column";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("missing column 'y_m'"), std::string::npos) << e.what();
+    } catch (...) {
+      ADD_FAILURE() << "a missing column threw something other than InputError";
+    }
+  }
 }
 
 // ---- Issue 16: the CSV reader accepts what spreadsheets and lab systems write ----

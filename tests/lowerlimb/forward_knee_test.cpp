@@ -7,6 +7,8 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/error.hpp"
 #include "lowerlimb/forward_case.hpp"
@@ -118,11 +120,16 @@ class ForwardCaseFile : public ::testing::Test {
 
   // The bundled case with `from` replaced by `to` (which must occur).
   std::string edited(const std::string& from, const std::string& to) {
+    return edited({{from, to}});
+  }
+  std::string edited(const std::vector<std::pair<std::string, std::string>>& edits) {
     std::ifstream in(bundled_case());
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
+    for (const auto& [from, to] : edits) {
+      const auto at = text.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      if (at != std::string::npos) text.replace(at, from.size(), to);
+    }
     const std::string path = (folder_ / "case.yaml").string();
     std::ofstream(path) << text;
     return path;
@@ -143,9 +150,12 @@ TEST_F(ForwardCaseFile, BundledCaseHoldsTheReportsData) {
   EXPECT_DOUBLE_EQ(c.model.tibia_mass_kg, 3.1479);
   EXPECT_DOUBLE_EQ(c.model.tibia_inertia_kgm2, 4.93719e-2);
   EXPECT_EQ(c.model.femur_profile.degree, 4);
-  EXPECT_DOUBLE_EQ(c.model.ligaments[kAC].stiffness_N_per_m2, 30e6);
-  EXPECT_DOUBLE_EQ(c.model.ligaments[kPC].stiffness_N_per_m2, 35e6);
+  // Table 8's stiffness by Table 10's labels: the lengthening spring (tibia (0.025, 0.208), the
+  // listing's and anatomical AC, Table 10's "PC") has PC's 35 N/mm^2.
+  EXPECT_DOUBLE_EQ(c.model.ligaments[kAC].stiffness_N_per_m2, 35e6);
+  EXPECT_DOUBLE_EQ(c.model.ligaments[kPC].stiffness_N_per_m2, 30e6);
   EXPECT_DOUBLE_EQ(c.model.ligaments[kAC].tibia_insertion.x(), 0.025);  // the listing's AC
+  EXPECT_DOUBLE_EQ(c.model.ligaments[kPC].tibia_insertion.x(), -0.005);
   EXPECT_DOUBLE_EQ(c.dt_s, 1e-4);
   EXPECT_EQ(c.stop_rule, StopRule::TurningPoint);
   EXPECT_FALSE(c.unilateral_contact);
@@ -177,6 +187,85 @@ TEST_F(ForwardCaseFile, BadChoicesAndRangesAreRejected) {
   EXPECT_NE(error_of(edited("    PC: {", "    XX: {")).find("'model.ligaments.PC'"),
             std::string::npos);
   EXPECT_NE(error_of(edited("tibia: [0.008, 0.163]", "tibia: [0.008]")).find("ligaments.MC.tibia"),
+            std::string::npos);
+}
+
+// Issue 16: a misspelt key is an error naming the closest valid key; a key given twice is an error.
+TEST_F(ForwardCaseFile, MisspeltAndDuplicateKeysAreErrors) {
+  const std::string misspelt = error_of(edited("contact: bilateral", "contakt: bilateral"));
+  EXPECT_NE(misspelt.find("'contact'"), std::string::npos) << misspelt;
+  EXPECT_NE(misspelt.find("'contakt'"), std::string::npos) << misspelt;
+  const std::string extra =
+      error_of(edited("  moment_Nm: 0.0\n", "  moment_Nm: 0.0\n  momnet_Nm: 1.0\n"));
+  EXPECT_NE(extra.find("'load.momnet_Nm': unknown key"), std::string::npos) << extra;
+  EXPECT_NE(extra.find("'moment_Nm'"), std::string::npos) << extra;
+  const std::string twice =
+      error_of(edited("  amplitude_N: 20.0\n", "  amplitude_N: 20.0\n  amplitude_N: 40.0\n"));
+  EXPECT_NE(twice.find("amplitude_N"), std::string::npos) << twice;
+}
+
+TEST_F(ForwardCaseFile, CruciateStiffnessAssignmentIsAnOption) {
+  const ForwardCase listing = read_forward_case(
+      edited("cruciate_stiffness: table10_labels", "cruciate_stiffness: listing_labels"));
+  EXPECT_DOUBLE_EQ(listing.model.ligaments[kAC].stiffness_N_per_m2, 30e6);
+  EXPECT_DOUBLE_EQ(listing.model.ligaments[kPC].stiffness_N_per_m2, 35e6);
+  EXPECT_DOUBLE_EQ(listing.model.ligaments[kMC].stiffness_N_per_m2, 15e6);
+  EXPECT_NE(error_of(edited("cruciate_stiffness: table10_labels", "cruciate_stiffness: anatomy"))
+                .find("'model.cruciate_stiffness'"),
+            std::string::npos);
+  // Without the key every spring carries its own stiffness; with it, the cruciates may not.
+  const std::string own = edited("  cruciate_stiffness: table10_labels\n", "");
+  EXPECT_NE(error_of(own).find("'model.ligaments.AC.stiffness_N_per_m2'"), std::string::npos);
+  const std::string twice =
+      edited("femur: [-0.032, 0.024]}", "femur: [-0.032, 0.024], stiffness_N_per_m2: 1.0e6}");
+  EXPECT_NE(error_of(twice).find("given twice"), std::string::npos) << error_of(twice);
+}
+
+TEST_F(ForwardCaseFile, SeparationAndImpactLawOptions) {
+  const ForwardCase bundled_case_ = read_forward_case(bundled_case());
+  EXPECT_FALSE(bundled_case_.separation);
+  EXPECT_EQ(bundled_case_.impact.law, ImpactLaw::Restitution);
+  EXPECT_EQ(bundled_case_.impact.restitution, 0.0);
+  const ForwardCase c = read_forward_case(
+      edited({{"contact: bilateral", "contact: separating"},
+              {"law: restitution", "law: hunt_crossley"},
+              {"hunt_crossley_alpha_s_per_m: 0.0", "hunt_crossley_alpha_s_per_m: 0.3"},
+              {"capture_speed_m_per_s: 1.0e-3", "capture_speed_m_per_s: 2.0e-3"}}));
+  EXPECT_TRUE(c.unilateral_contact);
+  EXPECT_TRUE(c.separation);
+  EXPECT_EQ(c.impact.law, ImpactLaw::HuntCrossley);
+  EXPECT_DOUBLE_EQ(c.impact.hunt_crossley_alpha_s_per_m, 0.3);
+  EXPECT_DOUBLE_EQ(c.impact.capture_speed_m_per_s, 2e-3);
+  EXPECT_NE(
+      error_of(edited("  restitution: 0.0", "  restitution: 1.5")).find("'impact.restitution'"),
+      std::string::npos);
+  EXPECT_NE(error_of(edited("law: restitution", "law: sticky")).find("'impact.law'"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited("capture_speed_m_per_s: 1.0e-3", "capture_speed_m_per_s: 0"))
+                .find("'impact.capture_speed_m_per_s'"),
+            std::string::npos);
+}
+
+TEST_F(ForwardCaseFile, IntegratorOption) {
+  EXPECT_EQ(read_forward_case(bundled_case()).integrator, Integrator::Newmark);
+  EXPECT_EQ(read_forward_case(bundled_case()).newton.alpha_f, 0.0);
+  const ForwardCase alpha =
+      read_forward_case(edited("integrator: newmark", "integrator: generalized_alpha"));
+  EXPECT_EQ(alpha.integrator, Integrator::GeneralizedAlpha);
+  EXPECT_DOUBLE_EQ(alpha.newton.alpha_f, 0.8 / 1.8);
+  EXPECT_DOUBLE_EQ(alpha.newton.increment_tolerance, 1e-4);  // tolerances kept
+  const ForwardCase hht =
+      read_forward_case(edited("integrator: newmark", "integrator: hht\n  hht_alpha: 0.1"));
+  EXPECT_DOUBLE_EQ(hht.newton.alpha_f, 0.1);
+  EXPECT_DOUBLE_EQ(hht.newton.alpha_m, 0.0);
+  EXPECT_NE(
+      error_of(edited("integrator: newmark", "integrator: euler")).find("'solver.integrator'"),
+      std::string::npos);
+  EXPECT_NE(error_of(edited("integrator: newmark", "integrator: hht")).find("'solver.hht_alpha'"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited("integrator: newmark\n  rho_infinity: 0.8",
+                            "integrator: generalized_alpha\n  rho_infinity: 2"))
+                .find("'solver.rho_infinity'"),
             std::string::npos);
 }
 
