@@ -1,6 +1,6 @@
 #pragma once
-// A dynamics::ForwardModel as a System of numerics/newmark.hpp (and
-// numerics/generalized_alpha.hpp): N coordinates, M constraint multipliers, the residual (M qdd - f
+// A dynamics::ForwardModel as a System of numerics/newmark.hpp (Newmark or generalized-alpha):
+// N coordinates, M constraint multipliers, the residual (M qdd - f
 // - G^T lambda ; Phi(q)) of dynamics/equations.hpp with its exact Jacobian by ceres::Jet.
 //
 // Constraints are kept at position level (index 3), solved with the motion at every step, as

@@ -175,8 +175,8 @@ double lambda_oscillation(double rho_inf, bool consistent) {
   system.generalized_force_scale = 10.0;
   numerics::NewmarkOptions options;
   options.increment_tolerance = 1e-12;
-  const numerics::GeneralizedAlphaParameters p = numerics::generalized_alpha_parameters(rho_inf);
-  numerics::GeneralizedAlphaState<6, 1> s;
+  options = numerics::generalized_alpha(rho_inf, options);
+  numerics::NewmarkState<6, 1> s;
   s.q = q0;
   s.qd = qd0;
   if (consistent) {
@@ -187,7 +187,7 @@ double lambda_oscillation(double rho_inf, bool consistent) {
   const double dt = 1e-3;
   double l1 = 0.0, l2 = 0.0, worst = 0.0;
   for (int k = 0; k < 200; ++k) {
-    const auto report = numerics::generalized_alpha_step(system, options, p, s, dt);
+    const auto report = numerics::newmark_step(system, options, s, dt);
     if (!report.ok()) {
       ADD_FAILURE() << "t = " << report.failed_at;
       break;

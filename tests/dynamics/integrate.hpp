@@ -1,5 +1,6 @@
 #pragma once
-// Runs a dynamics::ForwardModel from a consistent start with Newmark or generalized-alpha.
+// Runs a dynamics::ForwardModel from a consistent start with Newmark or generalized-alpha
+// (numerics/newmark.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +8,6 @@
 
 #include "dynamics/forward_dynamics.hpp"
 #include "dynamics/forward_system.hpp"
-#include "numerics/generalized_alpha.hpp"
 #include "numerics/newmark.hpp"
 
 // GCC 12 reports the copy of a zero-size fixed Eigen vector (the multipliers of an unconstrained
@@ -38,47 +38,26 @@ RunEnd integrate(const ForwardModel& model, const Eigen::VectorXd& q0, const Eig
   Eigen::VectorXd qdd, lambda;
   accelerations(model, q0, qd0, 0.0, qdd, lambda);
   RunEnd end;
-  if (rho_inf < 0.0) {
-    numerics::NewmarkState<N, M> s;
-    s.q = q0;
-    s.qd = qd0;
-    s.qdd = qdd;
-    if constexpr (M > 0) s.lambda = lambda;
-    for (int k = 0; k < steps; ++k) {
-      const auto report = numerics::newmark_step(system, options, s, dt);
-      if (!report.ok()) {
-        ADD_FAILURE() << "Newmark failed at t = " << report.failed_at << ": "
-                      << numerics::describe(report.status);
-        end.ok = false;
-        break;
-      }
-      if (hook) hook(s.t, s.q, s.qd, s.lambda);
+  if (rho_inf >= 0.0) options = numerics::generalized_alpha(rho_inf, options);
+  numerics::NewmarkState<N, M> s;
+  s.q = q0;
+  s.qd = qd0;
+  s.qdd = qdd;
+  if constexpr (M > 0) s.lambda = lambda;
+  for (int k = 0; k < steps; ++k) {
+    const auto report = numerics::newmark_step(system, options, s, dt);
+    if (!report.ok()) {
+      ADD_FAILURE() << (rho_inf < 0.0 ? "Newmark" : "generalized-alpha")
+                    << " failed at t = " << report.failed_at << ": "
+                    << numerics::describe(report.status);
+      end.ok = false;
+      break;
     }
-    end.q = s.q;
-    end.qd = s.qd;
-    if constexpr (M > 0) end.lambda = s.lambda;  // (GCC warns on copying a 0-size vector)
-  } else {
-    const numerics::GeneralizedAlphaParameters p = numerics::generalized_alpha_parameters(rho_inf);
-    numerics::GeneralizedAlphaState<N, M> s;
-    s.q = q0;
-    s.qd = qd0;
-    s.qdd = qdd;
-    s.a = qdd;
-    if constexpr (M > 0) s.lambda = lambda;
-    for (int k = 0; k < steps; ++k) {
-      const auto report = numerics::generalized_alpha_step(system, options, p, s, dt);
-      if (!report.ok()) {
-        ADD_FAILURE() << "generalized-alpha failed at t = " << report.failed_at << ": "
-                      << numerics::describe(report.status);
-        end.ok = false;
-        break;
-      }
-      if (hook) hook(s.t, s.q, s.qd, s.lambda);
-    }
-    end.q = s.q;
-    end.qd = s.qd;
-    if constexpr (M > 0) end.lambda = s.lambda;  // (GCC warns on copying a 0-size vector)
+    if (hook) hook(s.t, s.q, s.qd, s.lambda);
   }
+  end.q = s.q;
+  end.qd = s.qd;
+  if constexpr (M > 0) end.lambda = s.lambda;  // (GCC warns on copying a 0-size vector)
   return end;
 }
 

@@ -159,10 +159,9 @@ BowlRun run_bowl(double dt, double rho_inf) {
   system.generalized_force_scale = 10.0;
   numerics::NewmarkOptions options;
   options.increment_tolerance = 1e-12;
-  const numerics::GeneralizedAlphaParameters p =
-      numerics::generalized_alpha_parameters(rho_inf < 0 ? 1.0 : rho_inf);
-  numerics::GeneralizedAlphaState<6, 5> s;  // rho_inf = 1: the trapezoidal rule
-  s.q << 0.0, 0.1, 0.0, 0.0, 0.0, 0.0;      // G 0.1 above the bowl's bottom, contact at (0,0)
+  if (rho_inf >= 0) options = numerics::generalized_alpha(rho_inf, options);
+  numerics::NewmarkState<6, 5> s;       // rho_inf < 0: the trapezoidal rule
+  s.q << 0.0, 0.1, 0.0, 0.0, 0.0, 0.0;  // G 0.1 above the bowl's bottom, contact at (0,0)
   s.lambda << testing::link1().mass * 9.81, 0.0, 0.0, 0.0, 0.0;
   const double e0 = energy(model, s.q, s.qd).total();
   BowlRun out;
@@ -181,7 +180,7 @@ BowlRun run_bowl(double dt, double rho_inf) {
   double t_prev = 0.0;
   const int steps = static_cast<int>(0.4 / dt + 0.5);
   for (int k = 0; k < steps; ++k) {
-    const auto report = numerics::generalized_alpha_step(system, options, p, s, dt);
+    const auto report = numerics::newmark_step(system, options, s, dt);
     if (!report.ok()) {
       ADD_FAILURE() << "t = " << report.failed_at << ": " << numerics::describe(report.status);
       break;
