@@ -5,7 +5,6 @@
 #include "kinematics_input/c3d_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return jointload::fuzz::run_parser(data, size, [](const std::string& bytes) {
-    jointload::kin::parse_c3d(bytes, "fuzz.c3d");
-  });
+  return jointload::fuzz::run_parser(
+      data, size, [](const std::string& bytes) { jointload::kin::parse_c3d(bytes, "fuzz.c3d"); });
 }
