@@ -108,6 +108,7 @@ void run(const ForwardOptions& o) {
     run_report.add_input(c.source, "base case");
     for (const std::string& w : warnings) run_report.add_note("Warning: " + w);
     run_report.add_output(out / "sweep.csv", "one row per pulse shape, amplitude and duration");
+    if (o.plots) run_report.add_figure(report::write_sweep_figure(sweep, out));
     run_report.write(out);
     folder.commit();
     if (!o.quiet) std::cout << (folder.destination() / "sweep.csv").string() << '\n';

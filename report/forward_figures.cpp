@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "common/error.hpp"
 
@@ -132,6 +134,49 @@ void add_forward_key_numbers(RunReport& report, const NumericTable& results) {
   report.add_key_number("Largest |internal - external| energy", mismatch, "J",
                         "E&M 1982 Figs 51-54: agree except late in the motion");
   report.add_key_number("Duration", c.t.back() - c.t.front(), "s");
+}
+
+plot::WrittenFigure write_sweep_figure(const lowerlimb::ForwardSweep& sweep,
+                                       const std::filesystem::path& folder,
+                                       const plot::FigureOptions& options) {
+  if (sweep.entries.empty()) throw std::invalid_argument("forward sweep figure: no pulses");
+  plot::LineFigure figure;
+  figure.title = "Turning time of the pulse responses";
+  figure.caption =
+      "Time of maximum extension (the turning point of the flexion angle) after a pulse of the "
+      "given amplitude, one line per pulse duration; Engin & Moeinzadeh (1982) Figs 49-52. A gap: "
+      "that pulse ended by another stop rule.";
+  figure.panel_columns = 2;
+  for (const lowerlimb::PulseShape shape :
+       {lowerlimb::PulseShape::Rectangular, lowerlimb::PulseShape::DecayingSine}) {
+    std::vector<double> durations;
+    for (const auto& e : sweep.entries)
+      if (e.shape == shape &&
+          std::find(durations.begin(), durations.end(), e.duration_s) == durations.end())
+        durations.push_back(e.duration_s);
+    if (durations.empty()) continue;
+    std::sort(durations.begin(), durations.end());
+    plot::Panel& panel =
+        figure.add_panel("Pulse amplitude (N)", "Turning time (s)",
+                         shape == lowerlimb::PulseShape::Rectangular ? "Rectangular pulses"
+                                                                     : "Decaying-sine pulses");
+    for (const double duration : durations) {
+      std::vector<std::pair<double, double>> points;
+      for (const auto& e : sweep.entries)
+        if (e.shape == shape && e.duration_s == duration)
+          points.emplace_back(e.amplitude_N, e.summary.turning_time_s);  // NaN: no turning point
+      std::sort(points.begin(), points.end());
+      std::vector<double> x, y;
+      for (const auto& [a, t] : points) {
+        x.push_back(a);
+        y.push_back(t);
+      }
+      plot::SeriesStyle style;
+      style.markers = true;
+      panel.add_series(format_significant(duration, 3) + " s pulse", x, y, style);
+    }
+  }
+  return plot::write_figure(figure, folder / "forward_sweep_turning_times", options);
 }
 
 }  // namespace jointload::report

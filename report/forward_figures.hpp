@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/output.hpp"
+#include "lowerlimb/forward_run.hpp"
 #include "plot/figures.hpp"
 #include "report/report.hpp"
 
@@ -21,6 +22,13 @@ namespace jointload::report {
 std::vector<plot::WrittenFigure> write_forward_figures(const NumericTable& results,
                                                        const std::filesystem::path& folder,
                                                        const plot::FigureOptions& options = {});
+
+// Writes into `folder` the sweep's figure forward_sweep_turning_times: the turning time (the
+// maximum extension the report's Figs 49-52 read off) against the pulse amplitude, one line per
+// pulse duration, one panel per pulse shape; pulses that stopped otherwise (NaN) leave gaps.
+plot::WrittenFigure write_sweep_figure(const lowerlimb::ForwardSweep& sweep,
+                                       const std::filesystem::path& folder,
+                                       const plot::FigureOptions& options = {});
 
 // Peak ligament forces, minimum and peak contact force, flexion range, largest |internal -
 // external| energy difference, with the report's qualitative results as references.

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -95,6 +96,24 @@ TEST_F(ForwardCli, SweepWritesThirtyCases) {
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 30);
   EXPECT_NE(errors.find("30/30"), std::string::npos) << errors;  // progress on stderr
+}
+
+// Issue 16: `forward --sweep --plots` used to draw nothing; it draws the turning times, with the
+// plotted numbers beside the figure and the figure named in report.md.
+TEST_F(ForwardCli, SweepWithPlotsDrawsTheTurningTimes) {
+  std::string errors;
+  const fs::path out = folder_ / "out";
+  ASSERT_EQ(run("-o " + out.string() + " --sweep --plots --dt 4e-4", errors), 0) << errors;
+  for (const char* extension : {".png", ".svg", ".csv"})
+    EXPECT_TRUE(fs::exists(out / (std::string("forward_sweep_turning_times") + extension)))
+        << extension;
+  std::ifstream numbers(out / "forward_sweep_turning_times.csv");
+  const std::string text((std::istreambuf_iterator<char>(numbers)),
+                         std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("0.15 s pulse"), std::string::npos) << text.substr(0, 400);
+  std::ifstream report(out / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("forward_sweep_turning_times"), std::string::npos);
 }
 
 TEST_F(ForwardCli, UnilateralContactThatWouldPullFailsWithoutFiles) {
