@@ -61,7 +61,7 @@ plot::LineFigure flexion_and_time_figure(const NumericTable& loads, const std::s
   figure.caption = caption;
   figure.panel_columns = 2;
   figure.add_panel("Flexion angle (deg)", y_label, "versus flexion");
-  figure.add_panel("Time t (s)", y_label, "versus time");
+  figure.add_panel("Normalised time t (0 to 1)", y_label, "versus time");
   // References only once both panels exist (add_panel may reallocate).
   plot::Panel& by_flexion = figure.panels[0];
   plot::Panel& by_time = figure.panels[1];

@@ -463,7 +463,7 @@ void write_rollback_outputs(const RollbackResult& result, const fs::path& destin
     plot::Panel& lf = loads.add_panel("Flexion angle (deg)", "Force (BW)", "versus flexion");
     lf.add_series("F_{TF-2} (axial)", in_vivo.flexion_deg, in_vivo.tf_axial_bw);
     lf.add_series("F_{Q}", in_vivo.flexion_deg, in_vivo.quadriceps_bw);
-    plot::Panel& lt = loads.add_panel("Time t (s)", "Force (BW)", "versus time");
+    plot::Panel& lt = loads.add_panel("Normalised time t (0 to 1)", "Force (BW)", "versus time");
     lt.add_series("F_{TF-2} (axial)", in_vivo.t, in_vivo.tf_axial_bw);
     lt.add_series("F_{Q}", in_vivo.t, in_vivo.quadriceps_bw);
     lt.legend = false;
