@@ -35,16 +35,7 @@ std::string surface_yaml(const kin::SurfaceFit& fit, const std::string& source) 
   y.key("terms").begin_flow_list();
   for (const auto& term : fit.terms) y.value("a" + std::to_string(term.p) + std::to_string(term.q));
   y.end_list();
-  y.key("coefficients").values(fit.coefficients);
-  y.key("standard_errors").values(fit.standard_errors);
-  y.key("ci95").begin_flow_list();
-  for (const auto& interval : fit.ci95) y.values({interval[0], interval[1]});
-  y.end_list();
-  y.key("sigma").value(fit.sigma);
-  y.key("r2").value(fit.r2);
-  y.key("percent_accuracy").value(fit.percent_accuracy);
-  y.key("points").value(fit.points);
-  y.key("dof").value(fit.dof);
+  kin::write_fit_statistics(y, fit);
   y.end_map();
   return y.text();
 }

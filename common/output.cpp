@@ -137,11 +137,26 @@ std::vector<double> NumericTable::column(const std::string& name) const {
   throw InputError("missing column '" + name + "'");  // the same error as Table::require_column
 }
 
-std::string format_number(double value) {
-  if (value == 0.0) return "0";  // also folds -0
+namespace {
+
+// format_number's text appended to `out` (the table writers call it per number, with no temporary
+// string).
+void append_number(std::string& out, double value) {
+  if (value == 0.0) {  // also folds -0
+    out.push_back('0');
+    return;
+  }
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
+  out.append(buffer, result.ptr);
+}
+
+}  // namespace
+
+std::string format_number(double value) {
+  std::string text;
+  append_number(text, value);
+  return text;
 }
 
 std::string format_significant(double value, int digits) {
@@ -209,17 +224,6 @@ std::string storage_label(const std::string& text) {
   std::string out = one_line(text);
   std::replace(out.begin(), out.end(), ' ', '_');
   return out;
-}
-
-// format_number's text appended to `out` without a temporary string.
-void append_number(std::string& out, double value) {
-  if (value == 0.0) {
-    out.push_back('0');
-    return;
-  }
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  out.append(buffer, result.ptr);
 }
 
 // The rows as text in blocks of consecutive rows, formatted on every core (a 100,000-frame run is

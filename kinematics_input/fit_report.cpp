@@ -34,16 +34,7 @@ std::string to_string(DegreeRule rule) {
 
 void write_fit_fields(YamlWriter& y, const PolynomialFit& fit) {
   y.key("degree").value(fit.degree);
-  y.key("coefficients").values(fit.coefficients);
-  y.key("standard_errors").values(fit.standard_errors);
-  y.key("ci95").begin_flow_list();
-  for (const auto& interval : fit.ci95) y.values({interval[0], interval[1]});
-  y.end_list();
-  y.key("sigma").value(fit.sigma);
-  y.key("r2").value(fit.r2);
-  y.key("percent_accuracy").value(fit.percent_accuracy);
-  y.key("points").value(fit.points);
-  y.key("dof").value(fit.dof);
+  write_fit_statistics(y, fit);
   if (fit.pinned) y.key("pinned_at_zero").value(true);
   if (!fit.target_reached) y.key("target_r2_reached").value(false);
 }

@@ -35,6 +35,23 @@
 
 namespace jointload::kin {
 
+// The statistics a least-squares fit shares, in the order both fit files write them:
+// coefficients, standard_errors, ci95, sigma, r2, percent_accuracy, points, dof. `Fit` is a
+// PolynomialFit or a SurfaceFit (kinematics_input/surface_fit.hpp).
+template <typename Fit>
+void write_fit_statistics(YamlWriter& y, const Fit& fit) {
+  y.key("coefficients").values(fit.coefficients);
+  y.key("standard_errors").values(fit.standard_errors);
+  y.key("ci95").begin_flow_list();
+  for (const auto& interval : fit.ci95) y.values({interval[0], interval[1]});
+  y.end_list();
+  y.key("sigma").value(fit.sigma);
+  y.key("r2").value(fit.r2);
+  y.key("percent_accuracy").value(fit.percent_accuracy);
+  y.key("points").value(fit.points);
+  y.key("dof").value(fit.dof);
+}
+
 struct FitDescription {
   std::string source;   // registration table
   std::string subject;  // subject name, may be empty
