@@ -2,9 +2,9 @@
 // Kane's equations of a dynamics::ForwardModel (conventions: dynamics/forward_model.hpp),
 // templated on the scalar so that ceres::Jet gives the exact Jacobians Newton needs.
 //
-//   kane_residual: R(q, qd, qdd, lambda, t) = (M qdd - f - G^T lambda ; Phi(q)) = -(F_r + F*_r ;
-//   -Phi) body_kinematics: every body's p, v, a of G and R, w, alpha (N components) from (q, qd,
-//   qdd)
+//   kane_residual:   R(q, qd, qdd, lambda, t) = (M qdd - f - G^T lambda ; Phi(q))
+//                    = -(F_r + F*_r ; -Phi)
+//   body_kinematics: every body's p, v, a of G and R, w, alpha (N components) from (q, qd, qdd)
 // The partial velocities v_r(G), w_r(B) are the velocities of the motion qd = e_r (u = qdot, the
 // velocity is linear in qd with no remainder: the joints are scleronomic), so they come out of
 // the same recursion, exact, with no symbolic derivation.

@@ -174,8 +174,8 @@ void assemble(const Model& model, Data& data) {
 
   // F_r = sum over the bodies u_r moves of v_r . R + w_r . T, F*_r likewise, A x = b. Only the
   // (speed, body) blocks that are not zero by construction are multiplied: a speed moves few of
-  // the bodies, and a translation has w_r = 0 (bench/kane_frame.cpp: a third of the dense
-  // product's time).
+  // the bodies, and a translation has w_r = 0 (bench/kane_frame.cpp: assembly of the Outten
+  // model 670 -> 505 ns against the dense product).
   data.generalized_active_known.setZero(speed_count);
   data.generalized_inertia.setZero(speed_count);
   data.system_matrix.setZero(speed_count, unknown_count);

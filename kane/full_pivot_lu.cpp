@@ -45,29 +45,16 @@ bool solve_full_pivot_lu(const SystemMatrix& a, const SpeedVector& b, double ran
     const double inverse_pivot = 1.0 / lu(k, k);
     for (int i = 0; i < below; ++i) multipliers[i] *= inverse_pivot;
     // Rank-1 update of the trailing block; the column holding the next pivot is found from the
-    // column maxima (branch-free), its row once at the end. Four running maxima per column: one
-    // is a chain of dependent max operations that dominated the factorization's time.
+    // column maxima (branch-free), its row once at the end.
     pivot_magnitude = -1.0;
     for (int j = k + 1; j < n; ++j) {
       double* const column = &lu(k + 1, j);
       const double factor = lu(k, j);
-      double m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0;
-      int i = 0;
-      for (; i + 4 <= below; i += 4) {
+      double column_max = 0.0;
+      for (int i = 0; i < below; ++i) {
         column[i] -= factor * multipliers[i];
-        column[i + 1] -= factor * multipliers[i + 1];
-        column[i + 2] -= factor * multipliers[i + 2];
-        column[i + 3] -= factor * multipliers[i + 3];
-        m0 = std::max(m0, std::abs(column[i]));
-        m1 = std::max(m1, std::abs(column[i + 1]));
-        m2 = std::max(m2, std::abs(column[i + 2]));
-        m3 = std::max(m3, std::abs(column[i + 3]));
+        column_max = std::max(column_max, std::abs(column[i]));
       }
-      for (; i < below; ++i) {
-        column[i] -= factor * multipliers[i];
-        m0 = std::max(m0, std::abs(column[i]));
-      }
-      const double column_max = std::max(std::max(m0, m1), std::max(m2, m3));
       if (column_max > pivot_magnitude) {
         pivot_magnitude = column_max;
         pivot_column = j;
