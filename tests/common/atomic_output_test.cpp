@@ -16,32 +16,17 @@
 #include "common/interrupt_cleanup.hpp"
 #include "common/output.hpp"
 #include "common/output_folder.hpp"
+#include "tests/common/scratch_folder.hpp"
 
 namespace jointload {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("jointload_atomic_output_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-void write(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-int entries(const fs::path& dir) {
-  int n = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
-  return n;
-}
+fs::path scratch(const std::string& name) { return testing::scratch_folder("atomic_output", name); }
+using testing::entries;
+using testing::read;
+using testing::write;
 
 NumericTable small_table() {
   NumericTable t{{"t_s", "x_m"}, {}};

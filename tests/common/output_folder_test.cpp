@@ -1,4 +1,5 @@
 #include "common/output_folder.hpp"
+#include "tests/common/scratch_folder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,26 +13,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("jointload_output_folder_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-void write(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-int entries(const fs::path& dir) {
-  int n = 0;
-  for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename() != "" ? 1 : 0;
-  return n;
-}
+fs::path scratch(const std::string& name) { return testing::scratch_folder("output_folder", name); }
+using testing::entries;
+using testing::read;
+using testing::write;
 
 TEST(OutputFolder, NewFolderAppearsOnlyOnCommit) {
   const fs::path root = scratch("new");
