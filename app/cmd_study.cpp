@@ -18,9 +18,11 @@
 #include "common/output.hpp"
 #include "common/output_folder.hpp"
 #include "common/table.hpp"
+#include "lowerlimb/forward_case.hpp"
 #include "lowerlimb/inverse_run.hpp"
 #include "studies/cohort_spm.hpp"
 #include "studies/cohort_study.hpp"
+#include "studies/forward_sensitivity_study.hpp"
 #include "studies/rollback_study.hpp"
 #include "studies/sample_study.hpp"
 #include "studies/sensitivity_study.hpp"
@@ -39,17 +41,18 @@ struct CommonOptions {
   bool quiet = false;
 };
 
-void add_common(CLI::App& command, CommonOptions& o, bool threads) {
+void add_common(CLI::App& command, CommonOptions& o, bool threads, bool frames = true) {
   command
       .add_option("-o,--output", o.output,
                   "output folder (created; an earlier jointload result there is replaced as a "
                   "whole, any other non-empty folder is refused)")
       ->required();
-  command
-      .add_option("--frames", o.frames,
-                  "time samples per inverse run over t in [0, 1] (default " +
-                      std::to_string(o.frames) + ")")
-      ->check(CLI::Range(2, 100000));
+  if (frames)
+    command
+        .add_option("--frames", o.frames,
+                    "time samples per inverse run over t in [0, 1] (default " +
+                        std::to_string(o.frames) + ")")
+        ->check(CLI::Range(2, 100000));
   if (threads)
     command.add_option("--threads", o.threads,
                        "worker threads (default 0 = every core); results do not depend on it");
@@ -254,6 +257,44 @@ void run_sensitivity(const SensitivityCliOptions& o) {
   }
 }
 
+// ---- forward-sensitivity ----
+struct ForwardSensitivityCliOptions : CommonOptions {
+  std::size_t samples = 1000;
+  std::uint64_t seed = 1;
+  std::string distributions;
+  int nodes = 101;
+};
+
+void run_forward_sensitivity(const ForwardSensitivityCliOptions& o) {
+  OutputFolder::require_usable(o.output);
+  studies::ForwardSensitivityOptions options;
+  options.samples = o.samples;
+  options.seed = o.seed;
+  options.threads = o.threads;
+  options.nodes = o.nodes;
+  options.distributions = o.distributions;
+  const std::string path = o.input.empty() ? lowerlimb::default_forward_case_path() : o.input;
+  const studies::ForwardSensitivityResult result =
+      studies::run_forward_sensitivity_study(path, options);
+  studies::write_forward_sensitivity_outputs(result, o.output, o.plots);
+  if (o.quiet) return;
+  std::cout << "jointload study forward-sensitivity: " << result.samples.rows() << " samples of "
+            << result.inputs.size() << " inputs, " << seconds_text(result.seconds) << " on "
+            << result.threads << " thread" << (result.threads == 1 ? "" : "s") << " -> " << o.output
+            << '\n';
+  for (std::size_t c = 0; c < result.output_names.size(); ++c) {
+    const stats::RegressionRanking& r = result.rankings[c];
+    std::cout << "  " << result.output_names[c] << ": mean "
+              << format_significant(result.distributions[c].summary.mean, 5) << ", sd "
+              << format_significant(result.distributions[c].summary.sd, 3) << "; R^2 "
+              << format_significant(r.r_squared, 3) << "; top inputs:";
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, r.order.size()); ++k)
+      std::cout << (k ? "," : "") << ' ' << result.inputs[r.order[k]].name << " ("
+                << format_significant(r.src[r.order[k]], 3) << ")";
+    std::cout << '\n';
+  }
+}
+
 void setup(CLI::App& command) {
   command.require_subcommand(1);
 
@@ -337,12 +378,38 @@ void setup(CLI::App& command) {
       "Writes samples.csv, peaks.yaml (peak distributions, standardised\n"
       "regression ranking of the inputs), sensitivity_bands and tornado_* figures and report.md.");
   m->callback([sensitivity] { run_sensitivity(*sensitivity); });
+
+  auto forward = std::make_shared<ForwardSensitivityCliOptions>();
+  CLI::App* f = command.add_subcommand(
+      "forward-sensitivity",
+      "Monte Carlo sensitivity of Engin's 2-D forward knee model to ligament attachments, initial "
+      "strains and stiffnesses (the report's p. 133)");
+  f->add_option("case", forward->input,
+                "forward case YAML (default: the bundled data/forward/default_case.yaml)");
+  f->add_option("--samples", forward->samples, "Monte Carlo samples (default 1000)")
+      ->check(CLI::Range(3, 10000000));
+  f->add_option("--distributions", forward->distributions,
+                "input distributions YAML (default: the bundled "
+                "data/sensitivity/engin1982_forward_inputs.yaml, whose header describes the "
+                "format; studies/forward_sensitivity_study.hpp lists the field names and units)");
+  f->add_option("--seed", forward->seed, "random seed (default 1); same result for any --threads");
+  f->add_option("--nodes", forward->nodes,
+                "time nodes of the percentile bands, from 0 to the earliest end of any sample "
+                "(default 101)")
+      ->check(CLI::Range(2, 100000));
+  add_common(*f, *forward, true, false);
+  f->footer(
+      "Writes samples.csv (inputs and outputs per sample: turning time, maximum extension, peak\n"
+      "contact and ligament forces), bands.csv, peaks.yaml (distributions, standardised\n"
+      "regression ranking of the inputs), forward_sensitivity_bands and tornado_* figures and\n"
+      "report.md.");
+  f->callback([forward] { run_forward_sensitivity(*forward); });
 }
 
 const bool registered = register_command(
     "study",
     "studies: normal vs TKA comparison, rollback what-if sweep, sample-subject report, Monte Carlo "
-    "sensitivity",
+    "sensitivity of the inverse and the forward model",
     50, &setup);
 
 }  // namespace

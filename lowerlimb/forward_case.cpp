@@ -64,6 +64,11 @@ ForwardCase read_forward_case(const std::string& path) {
     LigamentSpring& s = out.model.ligaments[j];
     s.tibia_insertion = read_point(spring.child("tibia"));
     s.femur_origin = read_point(spring.child("femur"));
+    if (const auto strain = spring.optional("initial_strain")) {
+      s.initial_strain = strain->number();
+      if (!(s.initial_strain > -0.5 && s.initial_strain < 0.5))
+        strain->fail("must be a strain in (-0.5, 0.5) (0.03 = 3 %)");
+    }
     if ((j == kAC || j == kPC) && cruciates) {
       if (const auto given = spring.optional("stiffness_N_per_m2"))
         given->fail("given twice: model.cruciate_stiffness already sets it (remove one)");
@@ -181,6 +186,10 @@ void validate(const ForwardCase& c) {
   if (!(c.pulse.duration_s > 0.0)) bad("load.duration_s", "must be > 0");
   if (!(c.newton.increment_tolerance > 0.0)) bad("solver.tolerance", "must be > 0");
   if (c.newton.max_iterations < 1) bad("solver.max_iterations", "must be >= 1");
+  for (int j = 0; j < kLigamentCount; ++j)
+    if (!(std::abs(c.model.ligaments[j].initial_strain) < 0.5))
+      bad(std::string("model.ligaments.") + kLigamentNames[j] + ".initial_strain",
+          "must be a strain in (-0.5, 0.5)");
   if (!(c.model.tibia_mass_kg > 0.0)) bad("model.tibia_mass_kg", "must be > 0");
   if (!(c.model.tibia_inertia_kgm2 > 0.0)) bad("model.tibia_inertia_kgm2", "must be > 0");
 }

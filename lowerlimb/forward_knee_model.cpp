@@ -42,7 +42,8 @@ double ligament_length(const LigamentSpring& spring, const KneePose& pose) {
 }
 
 void set_slack_lengths(ForwardKneeModel& model, const KneePose& pose) {
-  for (auto& spring : model.ligaments) spring.slack_length_m = ligament_length(spring, pose);
+  for (auto& spring : model.ligaments)
+    spring.slack_length_m = ligament_length(spring, pose) / (1.0 + spring.initial_strain);
 }
 
 double ligament_tension(const LigamentSpring& spring, const KneePose& pose) {

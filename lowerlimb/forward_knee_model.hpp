@@ -83,6 +83,10 @@ struct LigamentSpring {
   Eigen::Vector2d femur_origin = Eigen::Vector2d::Zero();     // (x, y), m
   double stiffness_N_per_m2 = 0.0;                            // k in |F| = k (L - l)^2
   double slack_length_m = 0.0;                                // l (set from the start pose)
+  // Strain (L - l) / l at the start pose (the report: 0, l = the start length). Non-zero values
+  // start a run from the static equilibrium of the pre-strained ligaments
+  // (lowerlimb/forward_knee_static.hpp).
+  double initial_strain = 0.0;
 };
 
 struct ForwardKneeModel {
@@ -105,7 +109,8 @@ struct KneePose {
 // y0 = f1(xc) - x'c sin a - f2(x'c) cos a.
 KneePose initial_pose(const ForwardKneeModel& model, double xc, double xpc);
 
-// Sets every ligament's slack length l to its length in `pose` (zero initial strain).
+// Sets every ligament's slack length l from its length L in `pose` and its initial strain:
+// l = L / (1 + initial_strain) (the report: zero initial strain, l = L).
 void set_slack_lengths(ForwardKneeModel& model, const KneePose& pose);
 
 // Tibial insertion in the femur frame.

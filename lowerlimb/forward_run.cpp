@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "lowerlimb/forward_knee_dynamics.hpp"
+#include "lowerlimb/forward_knee_static.hpp"
 #include "numerics/newmark.hpp"
 
 namespace jointload::lowerlimb {
@@ -268,8 +269,16 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
   validate(forward_case);
   numerics::validate(forward_case.newton);
   ForwardKneeModel model = forward_case.model;
-  const KneePose start = initial_pose(model, forward_case.initial_xc_m, forward_case.initial_xpc_m);
-  set_slack_lengths(model, start);
+  const KneePose given = initial_pose(model, forward_case.initial_xc_m, forward_case.initial_xpc_m);
+  set_slack_lengths(model, given);
+  // Pre-strained ligaments: start from their static equilibrium nearest the given pose
+  // (forward_knee_static.hpp); the report's zero strain keeps the given pose, N = 0.
+  const bool prestrained =
+      std::any_of(model.ligaments.begin(), model.ligaments.end(),
+                  [](const LigamentSpring& s) { return s.initial_strain != 0; });
+  const StaticStart settled = prestrained ? static_equilibrium(model, given, forward_case.source)
+                                          : StaticStart{given, 0.0, 0, 0.0};
+  const KneePose& start = settled.pose;
   const LoadPulse& pulse = forward_case.pulse;
   const KneeContactSystem in_contact{&model, &pulse, false};
   const KneeContactSystem in_flight{&model, &pulse, true};
@@ -279,7 +288,8 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
 
   State state;
   state.q << start.x0, start.y0, start.alpha;
-  state.lambda << start.xc, start.xpc, 0.0;  // at rest, springs slack, P(0) = 0: N = 0, qdd = 0
+  // At rest, P(0) = 0: springs slack (N = 0) or in static equilibrium (N from it); qdd = 0.
+  state.lambda << start.xc, start.xpc, settled.contact_N;
   bool separated = false;
 
   ForwardRun run;
@@ -298,6 +308,8 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
   summary.turning_time_s = std::numeric_limits<double>::quiet_NaN();
 
   double work = 0.0, lost = 0.0;
+  // Energy balance from the start: the pre-strained ligaments store energy at t = 0.
+  const double initial_energy = step_outputs(model, state).internal_energy;
   long total_iterations = 0, total_jacobians = 0;
   const auto record = [&](const State& s, int iterations) {
     const StepOutputs o = step_outputs(model, s);
@@ -324,8 +336,8 @@ ForwardRun run_forward(const ForwardCase& forward_case) {
     summary.min_contact_N = std::min(summary.min_contact_N, contact);
     if (separated) summary.max_gap_m = std::max(summary.max_gap_m, s.lambda[2]);
     if (work > 0.0)
-      summary.max_drift_pct =
-          std::max(summary.max_drift_pct, 100.0 * std::abs(energy + lost - work) / work);
+      summary.max_drift_pct = std::max(
+          summary.max_drift_pct, 100.0 * std::abs(energy - initial_energy + lost - work) / work);
   };
   record(state, 0);
 

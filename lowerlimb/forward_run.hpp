@@ -5,8 +5,9 @@
 // (report pp. 106, 127): internal = sum k (L - l)^3 / 3 + Iz alpha'^2 / 2 + M |r0'|^2 / 2;
 // external = work of the applied force and moment, integrated with the trapezoidal rule the
 // integrator itself uses, W += (Fe_k + Fe_k+1)/2 . (r0_k+1 - r0_k) + (Me_k + Me_k+1)/2 (a_k+1 -
-// a_k). Drift = 100 |internal + lost - external| / external (%), over the steps where
-// external > 0; lost = the kinetic energy taken by impacts (contact: separating, else 0).
+// a_k). Drift = 100 |internal - internal(t = 0) + lost - external| / external (%), over the steps
+// where external > 0; lost = the kinetic energy taken by impacts (contact: separating, else 0);
+// internal(t = 0) is 0 but for pre-strained ligaments (forward_knee_static.hpp).
 //
 // Separation (case `contact: separating`, forward_impact.hpp): when N would go below 0 the step is
 // shortened to the instant N = 0 (Illinois root finding on the step length; that state is a row),

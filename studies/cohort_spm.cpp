@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "common/interpolation.hpp"
 #include "common/output.hpp"
 #include "common/yaml_writer.hpp"
 #include "plot/spm_figure.hpp"
@@ -13,16 +14,6 @@ namespace jointload::studies {
 namespace fs = std::filesystem;
 
 namespace {
-
-// Linear interpolation of y(x) at xq, x strictly increasing and xq inside [x.front(), x.back()].
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double xq) {
-  const auto upper = std::upper_bound(x.begin(), x.end(), xq);
-  if (upper == x.begin()) return y.front();
-  if (upper == x.end()) return y.back();
-  const std::size_t i = static_cast<std::size_t>(upper - x.begin());
-  const double w = (xq - x[i - 1]) / (x[i] - x[i - 1]);
-  return (1.0 - w) * y[i - 1] + w * y[i];
-}
 
 void write_clusters(YamlWriter& y, const std::vector<double>& grid, const stats::Cluster& c,
                     double p, const char* metric_name, double metric) {
@@ -96,7 +87,7 @@ CohortSpm run_cohort_spm(const CohortResult& result, const CohortSpmOptions& opt
     curves.groups.push_back(s.group);
     for (std::size_t k = 0; k < q; ++k)
       curves.values(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k)) =
-          interpolate(s.flexion_deg, s.metric_values, curves.x[k]);
+          interpolate_linear(s.flexion_deg, s.metric_values, curves.x[k]);
   }
   for (const CohortGroup& g : result.cohort.groups) {
     std::vector<Eigen::Index> rows;

@@ -10,6 +10,7 @@
 
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/output_folder.hpp"
 #include "common/parallel.hpp"
 #include "common/progress.hpp"
 #include "common/yaml_writer.hpp"
@@ -19,6 +20,7 @@
 #include "model/solve.hpp"
 #include "report/report.hpp"
 #include "studies/cohort_study.hpp"
+#include "studies/sensitivity_outputs.hpp"
 
 namespace jointload::studies {
 namespace fs = std::filesystem;
@@ -275,22 +277,16 @@ SensitivityResult run_sensitivity_study(const std::string& subject_yaml,
   return result;
 }
 
-void write_sensitivity_outputs(const SensitivityResult& result, const fs::path& folder, bool plots,
-                               const plot::FigureOptions& figure) {
-  ensure_directory(folder);
+void write_sensitivity_outputs(const SensitivityResult& result, const fs::path& destination,
+                               bool plots, const plot::FigureOptions& figure) {
+  OutputFolder out(destination);  // the whole set appears at once on commit()
+  out.protect_input(result.distributions_file);
+  out.protect_input(result.subject.source_file);
+  const fs::path& folder = out.staging();
   const std::size_t n = static_cast<std::size_t>(result.samples.rows());
-  NumericTable samples;
-  samples.columns.push_back("sample");
-  for (const auto& input : result.inputs) samples.columns.push_back(input.name + "_" + input.units);
-  for (const std::string& c : result.curve_names) samples.columns.push_back("peak_" + c);
-  for (std::size_t i = 0; i < n; ++i) {
-    std::vector<double> row = {static_cast<double>(i)};
-    for (Eigen::Index j = 0; j < result.samples.cols(); ++j)
-      row.push_back(result.samples(static_cast<Eigen::Index>(i), j));
-    for (Eigen::Index c = 0; c < result.peaks.cols(); ++c)
-      row.push_back(result.peaks(static_cast<Eigen::Index>(i), c));
-    samples.add_row(std::move(row));
-  }
+  const SensitivityTable table{
+      result.inputs,  result.samples, result.curve_names, result.peaks, result.peak_distributions,
+      result.rankings};
   YamlWriter y;
   y.comment("jointload study sensitivity: " + result.subject.name + ", " + std::to_string(n) +
             " Monte Carlo samples (studies/sensitivity_study.hpp)");
@@ -299,32 +295,10 @@ void write_sensitivity_outputs(const SensitivityResult& result, const fs::path& 
   y.key("samples").value(n);
   y.key("distributions").value(result.distributions_file);
   y.key("peaks").begin_map();
-  for (std::size_t c = 0; c < result.curve_names.size(); ++c) {
-    const stats::ScalarDistribution& d = result.peak_distributions[c];
-    const stats::RegressionRanking& r = result.rankings[c];
-    y.key(result.curve_names[c]).begin_map();
-    y.key("mean").value(d.summary.mean).key("sd").value(d.summary.sd);
-    y.key("min").value(d.summary.min).key("max").value(d.summary.max);
-    y.key("p05").value(d.p05).key("p95").value(d.p95);
-    y.key("regression_r_squared").value(r.r_squared);
-    y.key("ranking").begin_list();
-    for (const std::size_t j : r.order)
-      y.begin_flow_map()
-          .key("input")
-          .value(result.inputs[j].name)
-          .key("src")
-          .value(r.src[j])
-          .key("per_unit")
-          .value(r.coefficients[j])
-          .key("units")
-          .value(result.inputs[j].units)
-          .end_map();
-    y.end_list();
-    y.end_map();
-  }
+  write_output_rankings(y, table);
   y.end_map();
   y.end_map();
-  write_csv(folder / "samples.csv", samples);
+  write_csv(folder / "samples.csv", samples_table(table, "peak_"));
   {
     AtomicFile file(folder / "peaks.yaml");
     file.stream() << y.text();
@@ -338,21 +312,22 @@ void write_sensitivity_outputs(const SensitivityResult& result, const fs::path& 
                                              std::to_string(result.threads) + " threads");
   for (std::size_t c = 0; c < result.curve_names.size(); ++c) {
     const std::string& name = result.curve_names[c];
-    const stats::RegressionRanking& r = result.rankings[c];
     run_report.add_key_number("peak " + name + " mean", result.peak_distributions[c].summary.mean,
                               "BW");
     run_report.add_key_number("peak " + name + " sd", result.peak_distributions[c].summary.sd,
                               "BW");
-    std::string top;
-    for (std::size_t k = 0; k < std::min<std::size_t>(5, r.order.size()); ++k)
-      top += (k ? ", " : "") + result.inputs[r.order[k]].name + " (SRC " +
-             format_number(std::round(r.src[r.order[k]] * 1000) / 1000) + ")";
     run_report.add_note("Most influential inputs for peak " + name + " (R^2 of the regression " +
-                        format_number(std::round(r.r_squared * 1000) / 1000) + "): " + top + ".");
+                        format_number(std::round(result.rankings[c].r_squared * 1000) / 1000) +
+                        "): " + top_inputs_text(table, c, 5) + ".");
   }
   run_report.add_output(folder / "samples.csv", "inputs and peaks of every sample");
   run_report.add_output(folder / "peaks.yaml", "peak distributions and input rankings");
   if (plots) {
+    const auto index_of = [&](const std::string& name) {
+      return static_cast<std::size_t>(
+          std::find(result.curve_names.begin(), result.curve_names.end(), name) -
+          result.curve_names.begin());
+    };
     plot::LineFigure bands;
     bands.title = "Load curves under input uncertainty: " + result.subject.name;
     bands.caption = "Median (line), 25-75 % and 5-95 % bands (shaded) over " + std::to_string(n) +
@@ -360,52 +335,17 @@ void write_sensitivity_outputs(const SensitivityResult& result, const fs::path& 
                     fs::path(result.distributions_file).filename().string() + ".";
     bands.panel_columns = 2;
     for (const std::string& name : {std::string("tf_axial_bw"), std::string("quadriceps_bw"),
-                                    std::string("tf_medial_bw"), std::string("tf_lateral_bw")}) {
-      const std::size_t c = static_cast<std::size_t>(
-          std::find(result.curve_names.begin(), result.curve_names.end(), name) -
-          result.curve_names.begin());
-      const stats::PercentileBands& b = result.bands[c];
-      auto row = [&](Eigen::Index k) {
-        return std::vector<double>(b.values.row(k).data(),
-                                   b.values.row(k).data() + b.values.cols());
-      };
-      std::vector<double> p05(b.values.cols()), p25(p05), p50(p05), p75(p05), p95(p05);
-      for (Eigen::Index q = 0; q < b.values.cols(); ++q) {
-        p05[q] = b.values(0, q), p25[q] = b.values(1, q), p50[q] = b.values(2, q);
-        p75[q] = b.values(3, q), p95[q] = b.values(4, q);
-      }
-      (void)row;
-      plot::Panel& panel = bands.add_panel("Flexion angle (deg)", metric_label(name), name);
-      panel.add_band("5-95 %", result.flexion_deg, p05, p95, 0);
-      panel.add_band("25-75 %", result.flexion_deg, p25, p75, 0);
-      panel.add_series("median", result.flexion_deg, p50);
-      panel.zero_line = true;
-    }
+                                    std::string("tf_medial_bw"), std::string("tf_lateral_bw")})
+      add_band_panel(bands, result.flexion_deg, "Flexion angle (deg)", result.bands[index_of(name)],
+                     metric_label(name), name);
     run_report.add_figure(plot::write_figure(bands, folder / "sensitivity_bands", figure));
-    for (const std::string& name : {std::string("tf_axial_bw"), std::string("quadriceps_bw")}) {
-      const std::size_t c = static_cast<std::size_t>(
-          std::find(result.curve_names.begin(), result.curve_names.end(), name) -
-          result.curve_names.begin());
-      const stats::RegressionRanking& r = result.rankings[c];
-      plot::TornadoFigure tornado;
-      tornado.title = "What sets peak " + name;
-      tornado.x_label = "Standardised regression coefficient (-)";
-      tornado.caption = "SRC of peak " + name + " on each input over " + std::to_string(n) +
-                        " samples (R^2 = " + format_number(std::round(r.r_squared * 1000) / 1000) +
-                        "), the 12 largest of " + std::to_string(result.inputs.size()) +
-                        " inputs (all in peaks.yaml); SRC^2 is the input's share of the variance "
-                        "when R^2 is near 1.";
-      // The 12 largest (all of them are in peaks.yaml); '_' would read as subscript markup.
-      for (std::size_t k = 0; k < std::min<std::size_t>(12, r.order.size()); ++k) {
-        const std::size_t j = r.order[k];
-        std::string label = result.inputs[j].name;
-        std::replace(label.begin(), label.end(), '_', ' ');
-        tornado.bars.push_back({label, std::min(0.0, r.src[j]), std::max(0.0, r.src[j])});
-      }
-      run_report.add_figure(plot::write_figure(tornado, folder / ("tornado_" + name), figure));
-    }
+    for (const std::string& name : {std::string("tf_axial_bw"), std::string("quadriceps_bw")})
+      run_report.add_figure(
+          plot::write_figure(tornado_figure(table, index_of(name), "peak " + name),
+                             folder / ("tornado_" + name), figure));
   }
   run_report.write(folder);
+  out.commit();
 }
 
 }  // namespace jointload::studies

@@ -141,3 +141,45 @@ TEST_F(ForwardCli, BadInputIsOneLineErrorNamingTheProblem) {
 }
 
 }  // namespace
+
+namespace {
+
+// `jointload study forward-sensitivity` end to end: a small study, and a bad input that leaves
+// no folder.
+class ForwardSensitivityCli : public ForwardCli {
+ protected:
+  int study(const std::string& arguments, std::string& errors) {
+    const fs::path err = folder_ / "stderr.txt";
+    const std::string command = std::string(JOINTLOAD_BINARY) + " study forward-sensitivity " +
+                                arguments + " >" + (folder_ / "stdout.txt").string() + " 2>" +
+                                err.string();
+    const int status = std::system(command.c_str());
+    errors = slurp(err);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+};
+
+TEST_F(ForwardSensitivityCli, BundledDistributionsRunAndWriteTheStudy) {
+  std::string errors;
+  const fs::path out = folder_ / "out";
+  ASSERT_EQ(study("--samples 40 --no-plots -o " + out.string(), errors), 0) << errors;
+  for (const char* f : {"samples.csv", "bands.csv", "peaks.yaml", "report.md"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_NE(slurp(out / "peaks.yaml").find("turning_time_s:"), std::string::npos);
+  EXPECT_NE(slurp(folder_ / "stdout.txt").find("40 samples of 24 inputs"), std::string::npos)
+      << slurp(folder_ / "stdout.txt");
+}
+
+TEST_F(ForwardSensitivityCli, MisspeltInputIsOneLineAndNoFolder) {
+  const fs::path d = folder_ / "d.yaml";
+  std::ofstream(d) << "inputs:\n  - {name: load.amplitud_N, units: percent, distribution: "
+                      "normal, mean: 0, sd: 5}\n";
+  std::string errors;
+  const fs::path out = folder_ / "out";
+  EXPECT_EQ(study("--samples 10 --distributions " + d.string() + " -o " + out.string(), errors), 1);
+  EXPECT_NE(errors.find("did you mean 'load.amplitude_N'"), std::string::npos) << errors;
+  EXPECT_EQ(std::count(errors.begin(), errors.end(), '\n'), 1) << errors;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
