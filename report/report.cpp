@@ -7,6 +7,7 @@
 
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/portable_path.hpp"
 #include "common/version.hpp"
 #include "report/file_hash.hpp"
 
@@ -108,7 +109,7 @@ std::string RunReport::markdown(const std::filesystem::path& folder) const {
   if (!inputs_.empty()) {
     out << "\n## Inputs\n\n| file | role | bytes | SHA-256 |\n| --- | --- | ---: | --- |\n";
     for (const Input& input : inputs_)
-      out << "| `" << table_cell(input.file.generic_string()) << "` | " << table_cell(input.role)
+      out << "| `" << table_cell(portable_path(input.file)) << "` | " << table_cell(input.role)
           << " | " << input.bytes << " | `" << input.sha256 << "` |\n";
   }
   if (!parameters_.empty()) {

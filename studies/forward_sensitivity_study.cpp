@@ -10,6 +10,7 @@
 #include "common/output.hpp"
 #include "common/output_folder.hpp"
 #include "common/parallel.hpp"
+#include "common/portable_path.hpp"
 #include "common/progress.hpp"
 #include "common/spelling.hpp"
 #include "common/yaml_writer.hpp"
@@ -231,9 +232,9 @@ void write_forward_sensitivity_outputs(const ForwardSensitivityResult& result,
       "jointload study forward-sensitivity: " + std::to_string(n) +
       " Monte Carlo samples of the forward knee model (studies/forward_sensitivity_study.hpp)");
   y.begin_map();
-  y.key("case").value(fs::path(result.case_file).filename().string());
+  y.key("case").value(portable_path(result.case_file));
   y.key("samples").value(n);
-  y.key("distributions").value(fs::path(result.distributions_file).filename().string());
+  y.key("distributions").value(portable_path(result.distributions_file));
   y.key("unperturbed").begin_map();
   for (std::size_t c = 0; c < result.output_names.size(); ++c)
     y.key(result.output_names[c]).value(result.nominal_outputs[c]);

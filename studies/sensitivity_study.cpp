@@ -12,6 +12,7 @@
 #include "common/output.hpp"
 #include "common/output_folder.hpp"
 #include "common/parallel.hpp"
+#include "common/portable_path.hpp"
 #include "common/progress.hpp"
 #include "common/yaml_writer.hpp"
 #include "kinematics_input/channel.hpp"
@@ -293,7 +294,7 @@ void write_sensitivity_outputs(const SensitivityResult& result, const fs::path& 
   y.begin_map();
   y.key("subject").value(result.subject.name);
   y.key("samples").value(n);
-  y.key("distributions").value(result.distributions_file);
+  y.key("distributions").value(portable_path(result.distributions_file));
   y.key("peaks").begin_map();
   write_output_rankings(y, table);
   y.end_map();
