@@ -391,7 +391,11 @@ void setup(CLI::App& command) {
   f->add_option("--distributions", forward->distributions,
                 "input distributions YAML (default: the bundled "
                 "data/sensitivity/engin1982_forward_inputs.yaml, whose header describes the "
-                "format; studies/forward_sensitivity_study.hpp lists the field names and units)");
+                "format). Names are the case's fields: model.ligaments.L.tibia.0|1 and "
+                ".femur.0|1 (mm), model.ligaments.L.initial_strain (percentage points), "
+                "model.ligaments.L.stiffness_N_per_m2, model.tibia_mass_kg, "
+                "model.tibia_inertia_kgm2, load.amplitude_N, load.duration_s (percent), "
+                "initial_contact.femur_x_m|tibia_x_m (mm); L = MC, LC, AC, PC");
   f->add_option("--seed", forward->seed, "random seed (default 1); same result for any --threads");
   f->add_option("--nodes", forward->nodes,
                 "time nodes of the percentile bands, from 0 to the earliest end of any sample "
