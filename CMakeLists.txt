@@ -135,6 +135,13 @@ if(JOINTLOAD_BUILD_TESTS)
                            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     endif()
   endforeach()
+  # Figure tests read the PNGs they render (tests/image_checks.hpp) with libpng (Debian libpng-dev).
+  find_package(PNG REQUIRED)
+  foreach(test_with_images test_plot test_report test_studies test_app)
+    if(TARGET ${test_with_images})
+      target_link_libraries(${test_with_images} PRIVATE PNG::PNG)
+    endif()
+  endforeach()
   # Simbody (Debian libsimbody-dev) is an independent engine for the forward-dynamics checks only;
   # without it those tests are skipped (GTEST_SKIP), never weakened.
   find_package(Simbody QUIET)

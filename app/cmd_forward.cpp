@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "app/command.hpp"
+#include "app/figure_options.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
 #include "common/output_folder.hpp"
@@ -34,6 +35,7 @@ struct ForwardOptions {
   bool sweep = false;
   bool printed_profile = false;
   bool plots = false;
+  FigureCommandOptions figure;
   int threads = 0;
   bool quiet = false;
   bool strict = false;
@@ -85,6 +87,7 @@ void run(const ForwardOptions& o) {
   // Staged before the run, so an unusable -o is refused at once; the set appears on commit().
   OutputFolder folder(o.out_dir);
   folder.protect_input(c.source);
+  const plot::FigureOptions figure = figure_options(o.figure);
   const std::filesystem::path& out = folder.staging();
   if (o.sweep) {
     const int threads =
@@ -108,7 +111,7 @@ void run(const ForwardOptions& o) {
     run_report.add_input(c.source, "base case");
     for (const std::string& w : warnings) run_report.add_note("Warning: " + w);
     run_report.add_output(out / "sweep.csv", "one row per pulse shape, amplitude and duration");
-    if (o.plots) run_report.add_figure(report::write_sweep_figure(sweep, out));
+    if (o.plots) run_report.add_figure(report::write_sweep_figure(sweep, out, figure));
     run_report.write(out);
     folder.commit();
     if (!o.quiet) std::cout << (folder.destination() / "sweep.csv").string() << '\n';
@@ -133,8 +136,8 @@ void run(const ForwardOptions& o) {
   report::add_forward_key_numbers(run_report, result.table);
   for (const std::string& w : warnings) run_report.add_note("Warning: " + w);
   if (o.plots)
-    for (const auto& figure : report::write_forward_figures(result.table, out))
-      run_report.add_figure(figure);
+    for (const auto& written : report::write_forward_figures(result.table, out, figure))
+      run_report.add_figure(written);
   run_report.add_output(out / "forward.csv", "state, forces and energies per time step");
   run_report.add_output(out / "forward.sto", "the same table for OpenSim");
   run_report.add_output(out / "summary.yaml", "turning point, peaks, energy drift, iterations");
@@ -174,7 +177,9 @@ void setup(CLI::App& command) {
   command.add_flag("--sweep", options->sweep,
                    "run the report's 30 pulses (2 shapes x 5 amplitudes x 3 durations)");
   command.add_flag("--plots,!--no-plots", options->plots,
-                   "also write the figures (PNG + SVG, with the numbers as CSV) into OUTDIR");
+                   "also write the figures (PNG + SVG unless --figure-formats, with the numbers "
+                   "as CSV) into OUTDIR");
+  add_figure_options(command, options->figure);
   command.add_option("--threads", options->threads, "sweep worker threads (default: up to 4)")
       ->check(CLI::NonNegativeNumber);
   command.add_flag("-q,--quiet", options->quiet,

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "app/figure_options.hpp"
 #include "common/output.hpp"
 #include "common/output_folder.hpp"
 #include "lowerlimb/compartment_split.hpp"
@@ -22,6 +23,7 @@ struct InverseOptions {
   int frames = 101;
   bool audit = false;
   bool plots = false;
+  FigureCommandOptions figure;
   bool quiet = false;
   bool strict = false;
   std::string frame = "tibia";
@@ -31,6 +33,7 @@ void run(const InverseOptions& o) {
   // Staged before the run: an unusable -o is refused at once, and an interrupted run leaves the
   // previous set or nothing new.
   OutputFolder out(o.output);
+  const plot::FigureOptions figure = figure_options(o.figure);
   const std::string path = o.subject.empty() ? lowerlimb::default_subject_path() : o.subject;
   const lowerlimb::LoadedSubject loaded = lowerlimb::load_subject(path, o.parameters);
   lowerlimb::InverseRunOptions options;
@@ -53,6 +56,7 @@ void run(const InverseOptions& o) {
   studies::SampleStudy study{loaded.subject, result, 0.0};
   studies::SampleOutputOptions output;
   output.plots = o.plots;
+  output.figure = figure;
   output.thesis_reference = o.subject.empty() && o.parameters.empty();  // the bundled inputs
   output.command = "jointload inverse";
   output.warnings = warnings;
@@ -81,7 +85,9 @@ void setup(CLI::App& command) {
   command.add_flag("--audit", options->audit,
                    "also write audit_bodies.csv and audit_loads.csv (Newton-Euler check data)");
   command.add_flag("--plots,!--no-plots", options->plots,
-                   "also write Outten's Figures 3.4-3.12 (PNG and SVG, with the numbers as CSV)");
+                   "also write Outten's Figures 3.4-3.12 (PNG and SVG unless --figure-formats, "
+                   "with the numbers as CSV)");
+  add_figure_options(command, options->figure);
   command.add_option("--parameters", options->parameters,
                      "parameter YAML deep-merged over the bundled defaults (replaces the "
                      "subject's `parameters:`)");

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "app/figure_options.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
 #include "common/output_folder.hpp"
@@ -35,6 +36,7 @@ struct MocapOptions {
   double ankle_share = -1;  // < 0: the parameters' (0: Morrison's single group)
   bool no_filter = false;
   bool quiet = false;
+  FigureCommandOptions figure;
 };
 
 std::vector<double> scaled(std::vector<double> v, double k) {
@@ -45,6 +47,7 @@ std::vector<double> scaled(std::vector<double> v, double k) {
 void run(const MocapOptions& o) {
   if (o.cutoff_hz < 0.0) throw InputError(location("", 0, "--cutoff") + "must be > 0 Hz");
   OutputFolder out(o.output);
+  const plot::FigureOptions figures = figure_options(o.figure);
   for (const std::string& f : {o.trial, o.grf, o.subject, o.measured, o.parameters})
     if (!f.empty()) out.protect_input(f);
 
@@ -231,7 +234,7 @@ void run(const MocapOptions& o) {
     if (measured) p.add_series("measured", t, scaled(meas, 1.0 / bw));
     for (const kin::Stance& s : trial->stances) p.add_shaded_interval(s.start_s, s.end_s);
     p.zero_line = true;
-    rr.add_figure(plot::write_figure(fig, out.staging() / "tf_axial_vs_time"));
+    rr.add_figure(plot::write_figure(fig, out.staging() / "tf_axial_vs_time", figures));
   }
   {
     plot::LineFigure fig;
@@ -242,7 +245,7 @@ void run(const MocapOptions& o) {
       p.add_series(std::string(c).substr(0, std::string(c).size() - 2), t,
                    scaled(result.column(c), 1.0 / bw));
     for (const kin::Stance& s : trial->stances) p.add_shaded_interval(s.start_s, s.end_s);
-    rr.add_figure(plot::write_figure(fig, out.staging() / "muscle_forces_vs_time"));
+    rr.add_figure(plot::write_figure(fig, out.staging() / "muscle_forces_vs_time", figures));
   }
   {
     plot::LineFigure fig;
@@ -253,7 +256,7 @@ void run(const MocapOptions& o) {
     p.add_series("adduction", t, result.column("knee_adduction_deg"));
     p.add_series("internal rotation", t, result.column("knee_internal_rotation_deg"));
     for (const kin::Stance& s : trial->stances) p.add_shaded_interval(s.start_s, s.end_s);
-    rr.add_figure(plot::write_figure(fig, out.staging() / "knee_angles_vs_time"));
+    rr.add_figure(plot::write_figure(fig, out.staging() / "knee_angles_vs_time", figures));
   }
   if (!compartments.empty()) {
     plot::LineFigure fig;
@@ -269,7 +272,7 @@ void run(const MocapOptions& o) {
       for (const kin::Stance& s : trial->stances) p.add_shaded_interval(s.start_s, s.end_s);
       p.zero_line = true;
     }
-    rr.add_figure(plot::write_figure(fig, out.staging() / "tf_compartments_vs_time"));
+    rr.add_figure(plot::write_figure(fig, out.staging() / "tf_compartments_vs_time", figures));
   }
   if (measured) {
     NumericTable table;
@@ -360,6 +363,7 @@ void setup(CLI::App& command) {
   command.add_option("--parameters", o->parameters,
                      "parameter YAML layered over data/parameters/mocap_knee.yaml");
   command.add_flag("-q,--quiet", o->quiet, "print nothing but warnings and errors");
+  add_figure_options(command, o->figure);
   command.callback([o] { run(*o); });
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/command.hpp"
+#include "app/figure_options.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
 #include "common/output_folder.hpp"
@@ -36,6 +37,7 @@ struct CommonOptions {
   unsigned threads = 0;
   int frames = 101;
   bool plots = true;
+  FigureCommandOptions figure;
   bool quiet = false;
 };
 
@@ -53,7 +55,9 @@ void add_common(CLI::App& command, CommonOptions& o, bool threads) {
   if (threads)
     command.add_option("--threads", o.threads,
                        "worker threads (default 0 = every core); results do not depend on it");
-  command.add_flag("--plots,!--no-plots", o.plots, "write the figures (PNG + SVG; default on)");
+  command.add_flag("--plots,!--no-plots", o.plots,
+                   "write the figures (PNG + SVG unless --figure-formats; default on)");
+  add_figure_options(command, o.figure);
   command.add_flag("-q,--quiet", o.quiet,
                    "print nothing but warnings and errors (no progress lines)");
 }
@@ -107,6 +111,7 @@ struct CompareOptions : CommonOptions {
 
 void run_compare(const CompareOptions& o) {
   OutputFolder::require_usable(o.output);  // before the runs, not after
+  const plot::FigureOptions figure = figure_options(o.figure);
   const std::string path = o.input.empty() ? studies::default_cohort_path() : o.input;
   const studies::Cohort cohort = studies::read_cohort(path);
   studies::CohortOptions options;
@@ -118,6 +123,7 @@ void run_compare(const CompareOptions& o) {
   for (const auto& s : result.subjects) print_warnings(s.name, s.warnings);
   studies::CohortOutputOptions out;
   out.plots = o.plots;
+  out.figure = figure;
   out.thesis_reference =
       is_bundled(o.input, studies::default_cohort_path()) && result.metric == "tf_axial_bw";
   std::optional<studies::CohortSpm> spm;
@@ -171,6 +177,7 @@ std::string default_rollback_subject() {
 
 void run_rollback(const RollbackCliOptions& o) {
   OutputFolder::require_usable(o.output);
+  const plot::FigureOptions figure = figure_options(o.figure);
   studies::RollbackOptions options;
   options.translations_mm = parse_mm_list(o.translations, "--translations");
   options.femur_shifts_mm = parse_mm_list(o.femur_shifts, "--femur-shift");
@@ -183,6 +190,7 @@ void run_rollback(const RollbackCliOptions& o) {
   for (const auto& c : result.cases) print_warnings(result.subject.name, c.warnings);
   studies::RollbackOutputOptions out;
   out.plots = o.plots;
+  out.figure = figure;
   out.thesis_reference = is_bundled(o.input, default_rollback_subject()) && o.parameters.empty();
   studies::write_rollback_outputs(result, o.output, out);
   if (o.quiet) return;
@@ -201,11 +209,13 @@ struct SampleCliOptions : CommonOptions {
 
 void run_sample(const SampleCliOptions& o) {
   OutputFolder::require_usable(o.output);
+  const plot::FigureOptions figure = figure_options(o.figure);
   const std::string path = o.input.empty() ? lowerlimb::default_subject_path() : o.input;
   const studies::SampleStudy study = studies::run_sample_study(path, o.frames, o.parameters);
   print_warnings(study.subject.name, study.run.result.warnings);
   studies::SampleOutputOptions out;
   out.plots = o.plots;
+  out.figure = figure;
   out.thesis_reference =
       is_bundled(o.input, lowerlimb::default_subject_path()) && o.parameters.empty();
   studies::write_sample_outputs(study, o.output, out);
@@ -223,6 +233,7 @@ struct SensitivityCliOptions : CommonOptions {
 };
 
 void run_sensitivity(const SensitivityCliOptions& o) {
+  const plot::FigureOptions figure = figure_options(o.figure);
   studies::SensitivityOptions options;
   options.samples = o.samples;
   options.seed = o.seed;
@@ -232,7 +243,7 @@ void run_sensitivity(const SensitivityCliOptions& o) {
   options.parameters_override = o.parameters;
   const std::string path = o.input.empty() ? lowerlimb::default_subject_path() : o.input;
   const studies::SensitivityResult result = studies::run_sensitivity_study(path, options);
-  studies::write_sensitivity_outputs(result, o.output, o.plots);
+  studies::write_sensitivity_outputs(result, o.output, o.plots, figure);
   if (o.quiet) return;
   std::cout << "jointload study sensitivity: " << result.subject.name << ", "
             << result.samples.rows() << " samples of " << result.inputs.size() << " inputs, "

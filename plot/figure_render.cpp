@@ -47,8 +47,10 @@ constexpr double kSeriesWidth = 2.5;
 constexpr double kMarkerScale = 0.75;  // symbol size relative to the text
 constexpr double kAxisWidth = 1.2;
 constexpr double kLegendTextScale = 0.85;
-constexpr double kLegendSpacing = 2.0;        // character heights per legend row
-constexpr double kLegendOffset = 0.02;        // normalized viewport units from the axes
+constexpr double kLegendSpacing = 2.0;      // character heights per legend row
+constexpr double kLegendGap = 0.4;          // character heights between ticks and legend
+constexpr double kMajorTickPerChar = 0.75;  // tick lengths, in default character heights
+constexpr double kMinorTickPerChar = 0.375;
 constexpr double kLegendLineLength = 0.07;    // normalized viewport units
 constexpr double kCharWidthPerHeight = 0.68;  // average sans glyph advance / character height
 
@@ -57,7 +59,7 @@ const char* device(ImageFormat format) {
     case ImageFormat::png:
       return "pngcairo";
     case ImageFormat::svg:
-      return "svgcairo";
+      return "svg";  // PLplot's own: text as <text> elements (svgcairo draws glyph outlines)
     case ImageFormat::pdf:
       return "pdfcairo";
   }
@@ -92,7 +94,7 @@ class Page {
   Page(const std::filesystem::path& file, ImageFormat format, PageSize size) {
     pls_.sdev(device(format));
     pls_.sfnam(file.string().c_str());
-    pls_.spage(0, 0, size.width_px, size.height_px, 0, 0);
+    pls_.spage(0, 0, size.width_units, size.height_units, 0, 0);
     pls_.scmap0n(kColourSlots);
     pls_.scol0(kWhite, 255, 255, 255);
     pls_.scol0(kBlack, 0, 0, 0);
@@ -113,9 +115,13 @@ class Page {
     pls_.init();
     pls_.adv(0);
     pls_.sfont(PL_FCI_SANS, PL_FCI_UPRIGHT, PL_FCI_MEDIUM);
+    if (size.char_mm > 0.0) pls_.schr(size.char_mm, 1.0);
     PLFLT default_mm = 0, scaled_mm = 0;
     pls_.gchr(default_mm, scaled_mm);
     char_mm_ = default_mm;
+    // Tick lengths in proportion to the text (the legend keeps clear of them).
+    pls_.smaj(kMajorTickPerChar * char_mm_, 1.0);
+    pls_.smin(kMinorTickPerChar * char_mm_, 1.0);
     PLFLT x0 = 0, x1 = 0, y0 = 0, y1 = 0;
     pls_.gspa(x0, x1, y0, y1);
     width_mm_ = x1 - x0;
@@ -174,26 +180,44 @@ struct Window {
 struct PageBands {
   double top = 0.02;
   double bottom = 0.02;
+  std::vector<std::string> title_lines;  // a title wider than the page is wrapped, never clipped
   std::vector<std::string> caption_lines;
   double caption_scale = 0.8;
 };
 
 constexpr double kTitleScale = 1.15;
+// Title lines, in title character heights: first line centre below the page top, spacing, and
+// room below the last centre.
+constexpr double kTitleFirstLine = 1.7;
+constexpr double kTitleLineStep = 1.8;
+constexpr double kTitleBelowLast = 1.1;
 // Caption lines, in caption character heights: first line centre below the band top, spacing,
 // and room below the last centre for descenders and subscripts.
 constexpr double kCaptionFirstLine = 0.9;
 constexpr double kCaptionLineStep = 1.9;
 constexpr double kCaptionBelowLast = 1.4;
+constexpr double kTextWidthFraction = 0.94;  // of the page: room for title and caption lines
+
+// Characters of text at `scale` that fit in the usable page width (kCharWidthPerHeight errs on
+// the wide side, so a line that fits by this count fits on the page).
+std::size_t line_columns(const Page& page, double scale) {
+  const double usable_mm = kTextWidthFraction * page.width_mm();
+  return static_cast<std::size_t>(
+      std::max(10.0, usable_mm / (kCharWidthPerHeight * scale * page.char_mm())));
+}
 
 PageBands page_bands(const Page& page, const std::string& title, const std::string& caption) {
   PageBands bands;
   const double ch = page.char_mm();
-  if (!title.empty()) bands.top = 2.8 * kTitleScale * ch / page.height_mm();
+  if (!title.empty()) {
+    bands.title_lines = wrap_words(title, line_columns(page, kTitleScale));
+    bands.top =
+        (kTitleFirstLine + kTitleLineStep * static_cast<double>(bands.title_lines.size() - 1) +
+         kTitleBelowLast) *
+        kTitleScale * ch / page.height_mm();
+  }
   if (!caption.empty()) {
-    const double usable_mm = 0.94 * page.width_mm();
-    const auto columns = static_cast<std::size_t>(
-        std::max(20.0, usable_mm / (kCharWidthPerHeight * bands.caption_scale * ch)));
-    bands.caption_lines = wrap_words(caption, columns);
+    bands.caption_lines = wrap_words(caption, line_columns(page, bands.caption_scale));
     bands.bottom = (kCaptionFirstLine +
                     kCaptionLineStep * static_cast<double>(bands.caption_lines.size() - 1) +
                     kCaptionBelowLast) *
@@ -202,18 +226,20 @@ PageBands page_bands(const Page& page, const std::string& title, const std::stri
   return bands;
 }
 
-void draw_bands(Page& page, const PageBands& bands, const std::string& title) {
+void draw_bands(Page& page, const PageBands& bands) {
   const double ch = page.char_mm();
-  if (!title.empty()) {
-    page.set_char_scale(kTitleScale);
-    page.page_text(0.5, 1.0 - 1.7 * kTitleScale * ch / page.height_mm(), 0.5, title);
+  page.set_char_scale(kTitleScale);
+  const double title_unit = kTitleScale * ch / page.height_mm();
+  for (std::size_t i = 0; i < bands.title_lines.size(); ++i) {
+    const double y = 1.0 - (kTitleFirstLine + kTitleLineStep * static_cast<double>(i)) * title_unit;
+    page.page_text(0.5, y, 0.5, bands.title_lines[i]);
   }
   page.set_char_scale(bands.caption_scale);
   const double unit = bands.caption_scale * ch / page.height_mm();
   for (std::size_t i = 0; i < bands.caption_lines.size(); ++i) {
     const double y =
         bands.bottom - (kCaptionFirstLine + kCaptionLineStep * static_cast<double>(i)) * unit;
-    page.page_text(0.03, y, 0.0, bands.caption_lines[i]);
+    page.page_text(0.5 * (1.0 - kTextWidthFraction), y, 0.0, bands.caption_lines[i]);
   }
   page.set_char_scale(1.0);
 }
@@ -235,7 +261,7 @@ Viewport panel_viewport(const Page& page, const PageBands& bands, std::size_t in
   v.cell_x0 = static_cast<double>(col) * cell_w;
   v.x0 = v.cell_x0 + 6.5 * ch_x;
   v.x1 = static_cast<double>(col + 1) * cell_w - 2.5 * ch_x;
-  v.y1 = area_top - static_cast<double>(row) * cell_h - (has_title ? 2.4 : 1.0) * ch_y;
+  v.y1 = area_top - static_cast<double>(row) * cell_h - (has_title ? 2.7 : 1.0) * ch_y;
   v.y0 = area_top - static_cast<double>(row + 1) * cell_h + 4.6 * ch_y;
   return v;
 }
@@ -367,6 +393,11 @@ Window data_window(const Panel& panel) {
     x0 -= pad;
     x1 += pad;
   }
+  if (y1 - y0 < panel.min_y_span) {  // a (nearly) constant result is not zoomed into its noise
+    const double centre = 0.5 * (y0 + y1);
+    y0 = centre - 0.5 * panel.min_y_span;
+    y1 = centre + 0.5 * panel.min_y_span;
+  }
   Window w{x0, x1, y0, y1};
   if (panel.x_range) w.x0 = panel.x_range->min, w.x1 = panel.x_range->max;
   if (panel.y_range) w.y0 = panel.y_range->min, w.y1 = panel.y_range->max;
@@ -419,25 +450,50 @@ struct LegendSize {
   double width = 0;  // normalized viewport units
   double height = 0;
   int columns = 1;
+  double text_scale = kLegendTextScale;  // relative to the panel's text
+  // Distance of an inside legend from the axes: clear of the inward tick marks.
+  double offset_u = 0.02;
+  double offset_v = 0.02;
 };
 
+// PLplot's own size is known only after drawing; this errs on the large side (measured against
+// PLplot's legend boxes: 2-column legends came out 1.21 times the plain text estimate).
+constexpr double kLegendWidthMargin = 1.25;
+
 LegendSize estimate_legend(const std::vector<std::string>& labels, const Viewport& vp,
-                           const Page& page, double char_scale) {
+                           const Page& page, double char_scale, int columns, double text_scale) {
   LegendSize size;
-  size.columns = labels.size() > 4 ? 2 : 1;
+  size.columns = columns;
+  size.text_scale = text_scale;
   const auto rows = (labels.size() + static_cast<std::size_t>(size.columns) - 1) /
                     static_cast<std::size_t>(size.columns);
   std::size_t longest = 0;
   for (const auto& label : labels) longest = std::max(longest, visible_chars(label));
-  const double ch = char_scale * kLegendTextScale * page.char_mm();
+  const double ch = char_scale * text_scale * page.char_mm();
   const double vp_w_mm = (vp.x1 - vp.x0) * page.width_mm();
   const double vp_h_mm = (vp.y1 - vp.y0) * page.height_mm();
   const double column_mm =
       kLegendLineLength * vp_w_mm + (2.0 + kCharWidthPerHeight * static_cast<double>(longest)) * ch;
-  // PLplot's own size is known only after drawing; this errs ~10 % on the large side.
-  size.width = 1.15 * size.columns * column_mm / vp_w_mm;
+  size.width = kLegendWidthMargin * size.columns * column_mm / vp_w_mm;
   size.height = (kLegendSpacing * static_cast<double>(rows) + 1.2) * ch / vp_h_mm;
+  const double clearance_mm = (kMajorTickPerChar + kLegendGap) * page.char_mm();
+  size.offset_u = clearance_mm / vp_w_mm;
+  size.offset_v = clearance_mm / vp_h_mm;
   return size;
+}
+
+// Two columns for many entries when they fit across the axes, else one.
+LegendSize estimate_legend(const std::vector<std::string>& labels, const Viewport& vp,
+                           const Page& page, double char_scale, double text_scale) {
+  if (labels.size() > 4) {
+    const LegendSize two = estimate_legend(labels, vp, page, char_scale, 2, text_scale);
+    if (two.width + 2.0 * two.offset_u <= 1.0) return two;
+  }
+  return estimate_legend(labels, vp, page, char_scale, 1, text_scale);
+}
+
+bool fits_inside(const LegendSize& size) {
+  return size.width + 2.0 * size.offset_u <= 1.0 && size.height + 2.0 * size.offset_v <= 1.0;
 }
 
 enum class Corner { top_right, top_left, bottom_right, bottom_left, outside_right };
@@ -457,55 +513,79 @@ Box corner_box(Corner corner, const LegendSize& size) {
   const bool left = corner == Corner::top_left || corner == Corner::bottom_left;
   const bool top = corner == Corner::top_left || corner == Corner::top_right;
   Box b;
-  b.u0 = left ? 0.0 : 1.0 - kLegendOffset - size.width - pad;
-  b.u1 = left ? kLegendOffset + size.width + pad : 1.0;
-  b.v0 = top ? 1.0 - kLegendOffset - size.height - pad : 0.0;
-  b.v1 = top ? 1.0 : kLegendOffset + size.height + pad;
+  b.u0 = left ? 0.0 : 1.0 - size.offset_u - size.width - pad;
+  b.u1 = left ? size.offset_u + size.width + pad : 1.0;
+  b.v0 = top ? 1.0 - size.offset_v - size.height - pad : 0.0;
+  b.v1 = top ? 1.0 : size.offset_v + size.height + pad;
   return b;
 }
 
+bool corner_free(const Panel& panel, const Window& window, const LegendPlacement& placement) {
+  if (placement.corner == Corner::outside_right) return true;
+  const Box box = corner_box(placement.corner, placement.size);
+  bool free = true;
+  visit_drawn_points(panel, window, [&](double u, double v) {
+    if (box.contains(u, v)) free = false;
+  });
+  return free;
+}
+
 // Inside corner free of data; else raise the top of the y range (when the caller did not fix it)
-// so a top corner is free; else outside, right of the axes (the viewport gives up the width).
+// so a top corner is free; else outside, right of the axes (the viewport gives up the width) when
+// that leaves the axes at least half their width. A legend too big for the axes (a small print
+// size) is tried with smaller text first; the last resort is the top right corner inside, over the
+// data but never over ticks, tick labels or the panel title.
 LegendPlacement place_legend(const Panel& panel, Window& window, Viewport& vp, const Page& page,
                              double char_scale, const std::vector<std::string>& labels) {
-  LegendPlacement placement;
-  placement.size = estimate_legend(labels, vp, page, char_scale);
-  for (const Corner corner :
-       {Corner::top_right, Corner::top_left, Corner::bottom_right, Corner::bottom_left}) {
-    const Box box = corner_box(corner, placement.size);
-    bool free = true;
-    visit_drawn_points(panel, window, [&](double u, double v) {
-      if (box.contains(u, v)) free = false;
-    });
-    if (free) {
+  constexpr double kTextScales[] = {kLegendTextScale, 0.7, 0.6};
+  std::optional<LegendSize> smallest_inside;
+  for (const double text_scale : kTextScales) {
+    LegendPlacement placement;
+    placement.size = estimate_legend(labels, vp, page, char_scale, text_scale);
+    if (!fits_inside(placement.size)) continue;
+    if (!smallest_inside) smallest_inside = placement.size;
+    for (const Corner corner :
+         {Corner::top_right, Corner::top_left, Corner::bottom_right, Corner::bottom_left}) {
       placement.corner = corner;
-      return placement;
+      if (corner_free(panel, window, placement)) return placement;
     }
+    if (!panel.y_range) {
+      constexpr double kMaxStretch = 1.4;
+      double best_stretch = std::numeric_limits<double>::infinity();
+      Corner best = Corner::top_right;
+      for (const Corner corner : {Corner::top_right, Corner::top_left}) {
+        const Box box = corner_box(corner, placement.size);
+        double highest = 0.0;
+        visit_drawn_points(panel, window, [&](double u, double v) {
+          if (u >= box.u0 && u <= box.u1) highest = std::max(highest, v);
+        });
+        const double stretch = highest / std::max(1e-6, box.v0 - 0.01);
+        if (stretch < best_stretch) best_stretch = stretch, best = corner;
+      }
+      if (best_stretch <= kMaxStretch) {
+        window.y1 = window.y0 + best_stretch * (window.y1 - window.y0);
+        placement.corner = best;
+        return placement;
+      }
+    }
+    break;  // it fits but the data fill every corner: outside, at the normal size
   }
-  if (!panel.y_range) {
-    constexpr double kMaxStretch = 1.4;
-    double best_stretch = std::numeric_limits<double>::infinity();
-    Corner best = Corner::top_right;
-    for (const Corner corner : {Corner::top_right, Corner::top_left}) {
-      const Box box = corner_box(corner, placement.size);
-      double highest = 0.0;
-      visit_drawn_points(panel, window, [&](double u, double v) {
-        if (u >= box.u0 && u <= box.u1) highest = std::max(highest, v);
-      });
-      const double stretch = highest / std::max(1e-6, box.v0 - 0.01);
-      if (stretch < best_stretch) best_stretch = stretch, best = corner;
-    }
-    if (best_stretch <= kMaxStretch) {
-      window.y1 = window.y0 + best_stretch * (window.y1 - window.y0);
-      placement.corner = best;
-      return placement;
-    }
+  LegendPlacement outside;
+  outside.size = estimate_legend(labels, vp, page, char_scale, 1, kLegendTextScale);
+  outside.corner = Corner::outside_right;
+  // The estimate is generous; outside, a tight fit looks better than a wide gap.
+  const double width_page =
+      (outside.size.width / kLegendWidthMargin * 1.1 + 1.5 * outside.size.offset_u) *
+      (vp.x1 - vp.x0);
+  if (width_page <= 0.5 * (vp.x1 - vp.x0)) {
+    vp.x1 -= width_page;
+    return outside;
   }
-  placement.corner = Corner::outside_right;
-  // The estimate is ~10 % generous; outside, a tight fit looks better than a wide gap.
-  const double width_page = (placement.size.width / 1.1 + 1.5 * kLegendOffset) * (vp.x1 - vp.x0);
-  vp.x1 -= width_page;
-  return placement;
+  LegendPlacement last;
+  last.corner = Corner::top_right;
+  last.size = smallest_inside ? *smallest_inside
+                              : estimate_legend(labels, vp, page, char_scale, 1, kTextScales[2]);
+  return last;
 }
 
 PLINT legend_position(Corner corner) {
@@ -635,7 +715,8 @@ void draw_horizontal_lines(plstream& pls, const Panel& panel, const Window& w) {
   }
 }
 
-void draw_legend(plstream& pls, const Panel& panel, const LegendPlacement& placement) {
+// Draws the legend; returns its box as PLplot drew it, in normalized viewport coordinates.
+PageBox draw_legend(plstream& pls, const Panel& panel, const LegendPlacement& placement) {
   std::vector<std::string> texts;
   std::vector<PLINT> options, text_colours, line_colours, line_styles, symbol_colours,
       symbol_numbers;
@@ -657,7 +738,7 @@ void draw_legend(plstream& pls, const Panel& panel, const LegendPlacement& place
     symbol_numbers.push_back(s.style.line ? 2 : 1);
     symbols.push_back(kSymbols[static_cast<std::size_t>(style)]);
   }
-  if (texts.empty()) return;
+  if (texts.empty()) return {};
   std::vector<const char*> text_pointers;
   for (const auto& t : texts) text_pointers.push_back(t.c_str());
   const auto n = static_cast<PLINT>(texts.size());
@@ -666,33 +747,66 @@ void draw_legend(plstream& pls, const Panel& panel, const LegendPlacement& place
   PLFLT width = 0, height = 0;
   pls.width(kAxisWidth);
   pls.legend(&width, &height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX | PL_LEGEND_ROW_MAJOR,
-             legend_position(placement.corner), kLegendOffset, kLegendOffset, kLegendLineLength,
-             kWhite, kBlack, 1, rows, columns, n, options.data(), 1.0, kLegendTextScale,
-             kLegendSpacing, 0.0, text_colours.data(), text_pointers.data(), nullptr, nullptr,
-             nullptr, nullptr, line_colours.data(), line_styles.data(), line_widths.data(),
-             symbol_colours.data(), symbol_scales.data(), symbol_numbers.data(), symbols.data());
+             legend_position(placement.corner), placement.size.offset_u, placement.size.offset_v,
+             kLegendLineLength, kWhite, kBlack, 1, rows, columns, n, options.data(), 1.0,
+             placement.size.text_scale, kLegendSpacing, 0.0, text_colours.data(),
+             text_pointers.data(), nullptr, nullptr, nullptr, nullptr, line_colours.data(),
+             line_styles.data(), line_widths.data(), symbol_colours.data(), symbol_scales.data(),
+             symbol_numbers.data(), symbols.data());
+  const double du = placement.size.offset_u, dv = placement.size.offset_v;
+  switch (placement.corner) {
+    case Corner::top_right:
+      return {1.0 - du - width, 1.0 - du, 1.0 - dv - height, 1.0 - dv};
+    case Corner::top_left:
+      return {du, du + width, 1.0 - dv - height, 1.0 - dv};
+    case Corner::bottom_right:
+      return {1.0 - du - width, 1.0 - du, dv, dv + height};
+    case Corner::bottom_left:
+      return {du, du + width, dv, dv + height};
+    case Corner::outside_right:
+      return {1.0 + du, 1.0 + du + width, 0.5 - 0.5 * height, 0.5 + 0.5 * height};
+  }
+  return {};
 }
 
-std::size_t y_tick_chars_before_legend(const Panel& panel, const Viewport& vp, const Page& page,
-                                       double char_scale) {
-  const Window w = data_window(panel);
-  return widest_tick_label(w.y0, w.y1, nice_ticks(w.y0, w.y1, y_tick_target(vp, page, char_scale)));
-}
+// One panel's axes as drawn: where (viewport), what range (window), and where its legend goes.
+struct PanelLayout {
+  Viewport viewport;
+  Window window;
+  std::optional<LegendPlacement> legend;
+};
 
-// `column_tick_chars`: widest y tick label of the panels in this column, so their axes line up.
-void draw_line_panel(Page& page, const Panel& panel, Viewport vp, double char_scale,
-                     std::size_t column_tick_chars) {
-  plstream& pls = page.pls();
-  Window w = data_window(panel);
-  AxisTicks ticks;
-  fit_left_margin(vp, page, char_scale, column_tick_chars);
+std::vector<std::string> legend_labels(const Panel& panel) {
   std::vector<std::string> labels;
   for (const auto& s : panel.series)
     if (!s.label.empty()) labels.push_back(s.label);
-  std::optional<LegendPlacement> legend;
-  if (panel.legend && !labels.empty())
-    legend = place_legend(panel, w, vp, page, char_scale, labels);
+  return labels;
+}
 
+// Panels of one quantity (the same y label) without a fixed y_range get one y range: the union of
+// theirs, so two views of the same numbers can be compared at a glance.
+void share_y_ranges(const LineFigure& figure, std::vector<PanelLayout>& layouts) {
+  if (!figure.share_y_by_label) return;
+  for (std::size_t i = 0; i < figure.panels.size(); ++i) {
+    if (figure.panels[i].y_range) continue;
+    double y0 = layouts[i].window.y0, y1 = layouts[i].window.y1;
+    for (std::size_t j = 0; j < figure.panels.size(); ++j)
+      if (!figure.panels[j].y_range && figure.panels[j].y_label == figure.panels[i].y_label) {
+        y0 = std::min(y0, layouts[j].window.y0);
+        y1 = std::max(y1, layouts[j].window.y1);
+      }
+    layouts[i].window.y0 = y0;
+    layouts[i].window.y1 = y1;
+  }
+}
+
+// `column_tick_chars`: widest y tick label of the panels in this column, so their axes line up.
+RenderedPanel draw_line_panel(Page& page, const Panel& panel, const PanelLayout& layout,
+                              double char_scale, std::size_t column_tick_chars) {
+  plstream& pls = page.pls();
+  const Window& w = layout.window;
+  const Viewport& vp = layout.viewport;
+  AxisTicks ticks;
   ticks.x = nice_ticks(w.x0, w.x1, x_tick_target(vp, page, char_scale));
   ticks.y = nice_ticks(w.y0, w.y1, y_tick_target(vp, page, char_scale));
   const std::size_t y_tick_chars =
@@ -711,9 +825,18 @@ void draw_line_panel(Page& page, const Panel& panel, Viewport vp, double char_sc
   pls.col0(kBlack);
   pls.mtex("b", 3.2, 0.5, 0.5, plplot_text(panel.x_label).c_str());
   pls.mtex("l", y_label_displacement(y_tick_chars), 0.5, 0.5, plplot_text(panel.y_label).c_str());
-  if (!panel.title.empty()) pls.mtex("t", 1.0, 0.5, 0.5, plplot_text(panel.title).c_str());
-  if (legend) draw_legend(pls, panel, *legend);
+  // Far enough above the axes that a subscript clears the top tick marks.
+  if (!panel.title.empty()) pls.mtex("t", 1.4, 0.5, 0.5, plplot_text(panel.title).c_str());
+  RenderedPanel rendered;
+  rendered.axes = {vp.x0, vp.x1, vp.y0, vp.y1};
+  rendered.major_tick_u = kMajorTickPerChar * page.char_mm() / ((vp.x1 - vp.x0) * page.width_mm());
+  rendered.major_tick_v = kMajorTickPerChar * page.char_mm() / ((vp.y1 - vp.y0) * page.height_mm());
+  if (layout.legend) {
+    rendered.legend = draw_legend(pls, panel, *layout.legend);
+    rendered.legend_inside = layout.legend->corner != Corner::outside_right;
+  }
   page.set_char_scale(1.0);
+  return rendered;
 }
 
 }  // namespace
@@ -781,26 +904,50 @@ std::vector<std::string> wrap_words(const std::string& text, std::size_t columns
   return lines;
 }
 
-void render_line_figure(const LineFigure& figure, const std::filesystem::path& file,
-                        ImageFormat format, PageSize size) {
+std::vector<RenderedPanel> render_line_figure(const LineFigure& figure,
+                                              const std::filesystem::path& file, ImageFormat format,
+                                              PageSize size) {
   Page page(file, format, size);
   const PageBands bands = page_bands(page, figure.title, figure.caption);
-  draw_bands(page, bands, figure.title);
+  draw_bands(page, bands);
   const double char_scale = panel_char_scale(figure.panels.size(), figure.panel_columns);
   const auto columns = static_cast<std::size_t>(figure.panel_columns);
-  std::vector<Viewport> viewports;
-  std::vector<std::size_t> column_tick_chars(columns, 1);
-  for (std::size_t i = 0; i < figure.panels.size(); ++i) {
-    const Panel& panel = figure.panels[i];
-    viewports.push_back(panel_viewport(page, bands, i, figure.panels.size(), figure.panel_columns,
-                                       !panel.title.empty(), char_scale));
-    column_tick_chars[i % columns] =
-        std::max(column_tick_chars[i % columns],
-                 y_tick_chars_before_legend(panel, viewports.back(), page, char_scale));
+  const std::size_t count = figure.panels.size();
+  std::vector<PanelLayout> layouts(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    layouts[i].viewport = panel_viewport(page, bands, i, count, figure.panel_columns,
+                                         !figure.panels[i].title.empty(), char_scale);
+    layouts[i].window = data_window(figure.panels[i]);
   }
-  for (std::size_t i = 0; i < figure.panels.size(); ++i)
-    draw_line_panel(page, figure.panels[i], viewports[i], char_scale,
-                    column_tick_chars[i % columns]);
+  share_y_ranges(figure, layouts);
+  std::vector<std::size_t> column_tick_chars(columns, 1);
+  for (std::size_t i = 0; i < count; ++i) {
+    const Window& w = layouts[i].window;
+    const Ticks y = nice_ticks(w.y0, w.y1, y_tick_target(layouts[i].viewport, page, char_scale));
+    column_tick_chars[i % columns] =
+        std::max(column_tick_chars[i % columns], widest_tick_label(w.y0, w.y1, y));
+  }
+  for (std::size_t i = 0; i < count; ++i)
+    fit_left_margin(layouts[i].viewport, page, char_scale, column_tick_chars[i % columns]);
+  // Legends: a free corner, or head room above the data (which partners sharing the y range then
+  // get too), or outside. A corner that the shared range filled is chosen again, once.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const Panel& panel = figure.panels[i];
+      const std::vector<std::string> labels = legend_labels(panel);
+      if (!panel.legend || labels.empty()) continue;
+      PanelLayout& l = layouts[i];
+      if (l.legend && corner_free(panel, l.window, *l.legend)) continue;
+      if (l.legend && l.legend->corner == Corner::outside_right) continue;
+      l.legend = place_legend(panel, l.window, l.viewport, page, char_scale, labels);
+    }
+    share_y_ranges(figure, layouts);
+  }
+  std::vector<RenderedPanel> rendered;
+  for (std::size_t i = 0; i < count; ++i)
+    rendered.push_back(draw_line_panel(page, figure.panels[i], layouts[i], char_scale,
+                                       column_tick_chars[i % columns]));
+  return rendered;
 }
 
 void render_box_figure(const BoxFigure& figure, const std::vector<BoxStatistics>& statistics,
@@ -809,7 +956,7 @@ void render_box_figure(const BoxFigure& figure, const std::vector<BoxStatistics>
   Page page(file, format, size);
   plstream& pls = page.pls();
   const PageBands bands = page_bands(page, figure.title, caption);
-  draw_bands(page, bands, figure.title);
+  draw_bands(page, bands);
   Viewport vp = panel_viewport(page, bands, 0, 1, 1, false, 1.0);
 
   double low = std::numeric_limits<double>::infinity(), high = -low;
@@ -878,7 +1025,7 @@ void render_tornado_figure(const TornadoFigure& figure, const std::filesystem::p
   Page page(file, format, size);
   plstream& pls = page.pls();
   const PageBands bands = page_bands(page, figure.title, figure.caption);
-  draw_bands(page, bands, figure.title);
+  draw_bands(page, bands);
   Viewport vp = panel_viewport(page, bands, 0, 1, 1, false, 1.0);
   // Room on the left for the longest input name.
   std::size_t longest = 1;

@@ -1,6 +1,7 @@
 #include "plot/figures.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <mutex>
@@ -11,6 +12,7 @@
 
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/table.hpp"
 #include "plot/figure_render.hpp"
 #include "stats/descriptive.hpp"
 
@@ -63,6 +65,78 @@ const char* extension(ImageFormat format) {
       return "pdf";
   }
   return "png";
+}
+
+int FigureOptions::width_px() const { return static_cast<int>(std::lround(width_mm / 25.4 * dpi)); }
+
+int FigureOptions::height_px() const {
+  return static_cast<int>(std::lround(height_mm / 25.4 * dpi));
+}
+
+void FigureOptions::set_pixel_size(int width, int height) {
+  width_mm = width * 25.4 / dpi;
+  height_mm = height * 25.4 / dpi;
+}
+
+namespace {
+
+std::string trimmed_lower(const std::string& text) {
+  const std::size_t first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  const std::size_t last = text.find_last_not_of(" \t");
+  std::string out = text.substr(first, last - first + 1);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+}  // namespace
+
+FigureSize parse_figure_size(const std::string& text, const std::string& option) {
+  const std::string t = trimmed_lower(text);
+  if (t == "single") return {kSingleColumnWidthMm, 70.0};
+  if (t == "double") return {kDoubleColumnWidthMm, 120.0};
+  const auto bad = [&](const std::string& why) {
+    return InputError(option + " '" + text + "': " + why +
+                      " (expected single (90 x 70 mm), double (190 x 120 mm) or WxH in mm, e.g. "
+                      "120x80)");
+  };
+  const std::size_t x = t.find('x');
+  if (x == std::string::npos) throw bad("not a size");
+  std::string w = t.substr(0, x), h = t.substr(x + 1);
+  for (std::string* part : {&w, &h})
+    if (part->size() > 2 && part->compare(part->size() - 2, 2, "mm") == 0)
+      part->resize(part->size() - 2);
+  FigureSize size;
+  if (!parse_double(w, size.width_mm) || !parse_double(h, size.height_mm))
+    throw bad("width and height must be numbers");
+  if (!(size.width_mm >= 20.0 && size.width_mm <= 1000.0 && size.height_mm >= 20.0 &&
+        size.height_mm <= 1000.0))
+    throw bad("each side must be 20..1000 mm");
+  return size;
+}
+
+std::vector<ImageFormat> parse_image_formats(const std::string& text, const std::string& option) {
+  std::vector<ImageFormat> formats;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = trimmed_lower(text.substr(start, comma - start));
+    ImageFormat format;
+    if (item == "png")
+      format = ImageFormat::png;
+    else if (item == "svg")
+      format = ImageFormat::svg;
+    else if (item == "pdf")
+      format = ImageFormat::pdf;
+    else
+      throw InputError(option + " '" + text + "': '" + item +
+                       "' is not a format (expected a comma-separated list of png, svg, pdf)");
+    if (std::find(formats.begin(), formats.end(), format) != formats.end())
+      throw InputError(option + " '" + text + "': '" + item + "' is given twice");
+    formats.push_back(format);
+    start = comma + 1;
+  }
+  return formats;
 }
 
 BoxStatistics box_statistics(std::vector<double> values) {
@@ -155,6 +229,8 @@ void validate(const LineFigure& figure) {
   for (const Panel& panel : figure.panels) {
     check_range(panel.x_range, "x");
     check_range(panel.y_range, "y");
+    if (!(std::isfinite(panel.min_y_span) && panel.min_y_span >= 0.0))
+      throw std::invalid_argument("panel min_y_span must be finite and >= 0");
     bool any_point = false;
     for (const LineSeries& s : panel.series) {
       if (s.x.size() != s.y.size())
@@ -185,10 +261,47 @@ void validate(const LineFigure& figure) {
 }
 
 void check_options(const FigureOptions& options) {
-  if (options.width_px < 100 || options.height_px < 100 || options.width_px > 10000 ||
-      options.height_px > 10000)
-    throw std::invalid_argument("figure size must be 100..10000 px each way");
+  constexpr double kMinMm = 20.0, kMaxMm = 1000.0;
+  if (!(options.width_mm >= kMinMm && options.width_mm <= kMaxMm && options.height_mm >= kMinMm &&
+        options.height_mm <= kMaxMm))
+    throw std::invalid_argument("figure size must be 20..1000 mm each way");
+  if (options.dpi < 36 || options.dpi > 2400)
+    throw std::invalid_argument("figure dpi must be 36..2400");
+  if (options.width_px() < 100 || options.height_px() < 100 || options.width_px() > 20000 ||
+      options.height_px() > 20000)
+    throw std::invalid_argument("figure PNG must be 100..20000 px each way (size x dpi)");
+  if (!(options.font_pt >= 0.0 && options.font_pt <= 72.0))
+    throw std::invalid_argument("figure font size must be 0 (automatic) or up to 72 pt");
   if (options.formats.empty()) throw std::invalid_argument("figure needs at least one format");
+}
+
+constexpr double kMmPerInch = 25.4;
+constexpr double kPointsPerInch = 72.0;
+
+// PLplot's page for one format. The cairo and svg devices take the page in points (72 per inch)
+// and set the font in points from the character height in mm at that scale, so a PNG page is its
+// pixel count "in points" and everything on it, text included, is dpi / 72 times its print size.
+detail::PageSize page_size(const FigureOptions& options, ImageFormat format) {
+  detail::PageSize page;
+  double points_per_print_point = 1.0;
+  if (format == ImageFormat::png) {
+    page.width_units = options.width_px();
+    page.height_units = options.height_px();
+    points_per_print_point = options.dpi / kPointsPerInch;
+  } else {
+    page.width_units =
+        static_cast<int>(std::lround(options.width_mm / kMmPerInch * kPointsPerInch));
+    page.height_units =
+        static_cast<int>(std::lround(options.height_mm / kMmPerInch * kPointsPerInch));
+  }
+  // The text comes out 96/72 of the font size PLplot asks for (pango lays text out at 96 dpi,
+  // and the svg device scales its font-size alike; measured on both), so the height asked for is
+  // 72/96 of the print size.
+  constexpr double kRenderedPerNominal = 96.0 / 72.0;
+  if (options.font_pt > 0.0)
+    page.char_mm = options.font_pt / kRenderedPerNominal * kMmPerInch / kPointsPerInch *
+                   points_per_print_point;
+  return page;
 }
 
 std::filesystem::path with_extension(const std::filesystem::path& stem, const char* ext) {
@@ -248,7 +361,7 @@ WrittenFigure write_images(const std::string& title, const std::string& caption,
     const std::lock_guard<std::mutex> lock(plotting_mutex());
     for (const ImageFormat format : options.formats) {
       const auto file = with_extension(stem, extension(format));
-      render(pending.begin(file), format, detail::PageSize{options.width_px, options.height_px});
+      render(pending.begin(file), format, page_size(options, format));
       pending.check_written(file);
       written.images.push_back(file);
     }

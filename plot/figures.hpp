@@ -1,6 +1,6 @@
 #pragma once
 // Paper-style figures for every run: a small description of what to draw (no plotting library in
-// this header), and write_figure(), which renders it with PLplot's cairo devices.
+// this header), and write_figure(), which renders it with PLplot (pngcairo, svg, pdfcairo devices).
 //
 // What one call writes, for a stem "out/tf_forces":
 //   out/tf_forces.png  raster for quick viewing (1200 x 900 px unless FigureOptions says otherwise)
@@ -95,6 +95,10 @@ struct Panel {
   bool legend = true;
   std::optional<AxisRange> x_range;  // default: the data's range
   std::optional<AxisRange> y_range;  // default: the data's range plus a small margin
+  // The default y range is at least this wide (data units), centred on the data: a result that
+  // does not change (a null result, a load that stays put) is drawn flat on a sensible scale, not
+  // stretched over the whole height to show its rounding noise. 0: no minimum.
+  double min_y_span = 0.0;
 
   LineSeries& add_series(std::string label, std::vector<double> x, std::vector<double> y,
                          SeriesStyle style = {});
@@ -109,6 +113,9 @@ struct LineFigure {
   std::string caption;        // sign conventions and definitions, bottom of the page (wrapped)
   std::vector<Panel> panels;  // drawn in rows of `panel_columns` (2x2, 3x1 ...)
   int panel_columns = 1;
+  // Panels with the same y label (one quantity, one unit) and no y_range of their own share one y
+  // range (the union of theirs), so two views of the same numbers read alike.
+  bool share_y_by_label = true;
 
   Panel& add_panel(std::string x_label, std::string y_label, std::string panel_title = "");
 };
@@ -161,12 +168,43 @@ struct BoxStatistics {
 };
 BoxStatistics box_statistics(std::vector<double> values);
 
+// Print size and resolution. PNG: width_mm and height_mm at `dpi` (a 90 mm figure at 300 dpi is
+// 1063 px wide); SVG and PDF: the same size in points (1/72 in), the text kept as text (SVG <text>
+// elements by PLplot's own svg device, PDF fonts by the cairo pdf device), so a journal's editor
+// can search and restyle it. The default, 203.2 x 152.4 mm (8 x 6 in) at 150 dpi, is a
+// 1200 x 900 px PNG.
 struct FigureOptions {
   std::vector<ImageFormat> formats = {ImageFormat::png, ImageFormat::svg};
-  int width_px = 1200;  // PNG size; SVG/PDF get the same aspect ratio
-  int height_px = 900;
+  double width_mm = 203.2;
+  double height_mm = 152.4;
+  int dpi = 150;  // PNG pixels per inch (SVG/PDF are vector: only their size counts)
+  // Base text size in print (tick labels; titles are 1.15x, legends and captions smaller). 0: in
+  // proportion to the page (PLplot's own default, about 1 % of width + height), as for the
+  // default size; the journal sizes use 8 pt.
+  double font_pt = 0.0;
   bool write_numbers = true;  // the .csv beside the images
+
+  int width_px() const;  // PNG size: round(mm / 25.4 * dpi)
+  int height_px() const;
+  // A quick preview of w x h pixels at the current dpi (sets width_mm and height_mm).
+  void set_pixel_size(int width, int height);
 };
+
+// Journal figure widths (Elsevier, Springer and most biomechanics journals): a single column is
+// 90 mm wide, a double (full page) column 190 mm.
+constexpr double kSingleColumnWidthMm = 90.0;
+constexpr double kDoubleColumnWidthMm = 190.0;
+
+struct FigureSize {
+  double width_mm = 0.0;
+  double height_mm = 0.0;
+};
+// "single" (90 x 70 mm), "double" (190 x 120 mm) or "WxH" in millimetres ("120x80", 20..1000 mm
+// each way). Throws InputError naming `option` and what was given.
+FigureSize parse_figure_size(const std::string& text, const std::string& option = "--figure-size");
+// "png,svg,pdf" (any of them, comma-separated, no repeats). Throws InputError naming `option`.
+std::vector<ImageFormat> parse_image_formats(const std::string& text,
+                                             const std::string& option = "--figure-formats");
 
 // What was written, for RunReport::add_figure and for logs.
 struct WrittenFigure {

@@ -16,9 +16,15 @@ bool has_column(const NumericTable& loads, const std::string& name) {
   return std::find(loads.columns.begin(), loads.columns.end(), name) != loads.columns.end();
 }
 
-std::vector<double> required_column(const NumericTable& loads, const std::string& name) {
-  if (!has_column(loads, name))
+std::size_t required_index(const NumericTable& loads, const std::string& name) {
+  const auto it = std::find(loads.columns.begin(), loads.columns.end(), name);
+  if (it == loads.columns.end())
     throw std::invalid_argument("inverse loads table: missing column '" + name + "'");
+  return static_cast<std::size_t>(it - loads.columns.begin());
+}
+
+std::vector<double> required_column(const NumericTable& loads, const std::string& name) {
+  required_index(loads, name);
   return loads.column(name);
 }
 
@@ -75,17 +81,49 @@ plot::LineFigure flexion_and_time_figure(const NumericTable& loads, const std::s
   return figure;
 }
 
+// Ligament forces are zero wherever a bundle is slack, often over most of the bend: the flexion
+// panel then spans only the flexion where some bundle carries force (with a quarter of it again
+// as margin, at least 10 deg), so the curves are not squeezed against the axis, and the caption
+// says so. The time panel keeps the whole run.
+plot::LineFigure ligament_force_figure(const NumericTable& loads, const std::string& title,
+                                       const std::string& y_label, std::string caption,
+                                       const std::vector<Curve>& curves) {
+  const std::size_t flexion = required_index(loads, "flexion_deg");
+  std::vector<std::size_t> columns;
+  for (const Curve& c : curves) columns.push_back(required_index(loads, c.column));
+  double low = INFINITY, high = -INFINITY, taut_high = -INFINITY;
+  for (const std::vector<double>& row : loads.rows) {
+    low = std::min(low, row[flexion]);
+    high = std::max(high, row[flexion]);
+    for (const std::size_t c : columns)
+      if (row[c] != 0.0) taut_high = std::max(taut_high, row[flexion]);
+  }
+  constexpr double kMinSpanDeg = 10.0;
+  const bool zoom = taut_high >= low && high > low && taut_high - low < 0.5 * (high - low);
+  if (zoom)
+    caption += " Every bundle is slack (no force) beyond " + format_significant(taut_high, 3) +
+               " deg of flexion; the flexion panel ends at the taut range plus a quarter.";
+  plot::LineFigure figure = flexion_and_time_figure(loads, title, y_label, caption, curves);
+  if (zoom)
+    figure.panels[0].x_range = plot::AxisRange{
+        low, std::min(high, std::max(low + kMinSpanDeg, taut_high + 0.25 * (taut_high - low)))};
+  return figure;
+}
+
 struct Peak {
   double value = 0.0;  // signed value of largest magnitude
   double flexion_deg = 0.0;
 };
 
+// Read in place (a long run's columns are not copied for one number).
 Peak peak_of(const NumericTable& loads, const std::string& column) {
-  const std::vector<double> y = required_column(loads, column);
-  const std::vector<double> flexion = required_column(loads, "flexion_deg");
+  const std::size_t y = required_index(loads, column);
+  const std::size_t flexion = required_index(loads, "flexion_deg");
   Peak p;
-  for (std::size_t i = 0; i < y.size(); ++i)
-    if (i == 0 || std::abs(y[i]) > std::abs(p.value)) p = {y[i], flexion[i]};
+  for (std::size_t i = 0; i < loads.rows.size(); ++i) {
+    const std::vector<double>& row = loads.rows[i];
+    if (i == 0 || std::abs(row[y]) > std::abs(p.value)) p = {row[y], row[flexion]};
+  }
   return p;
 }
 
@@ -96,14 +134,17 @@ std::string at_flexion(double flexion_deg) {
 }  // namespace
 
 double first_sign_change_flexion(const NumericTable& loads, const std::string& column) {
-  const std::vector<double> y = required_column(loads, column);
-  const std::vector<double> flexion = required_column(loads, "flexion_deg");
-  std::size_t last_nonzero = y.size();
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    if (y[i] == 0.0) continue;
-    if (last_nonzero < y.size() && (y[i] > 0.0) != (y[last_nonzero] > 0.0)) {
-      const double a = y[last_nonzero], b = y[i];
-      return flexion[last_nonzero] + (flexion[i] - flexion[last_nonzero]) * a / (a - b);
+  const std::size_t c = required_index(loads, column);
+  const std::size_t f = required_index(loads, "flexion_deg");
+  const std::size_t n = loads.rows.size();
+  std::size_t last_nonzero = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double y = loads.rows[i][c];
+    if (y == 0.0) continue;
+    if (last_nonzero < n && (y > 0.0) != (loads.rows[last_nonzero][c] > 0.0)) {
+      const double a = loads.rows[last_nonzero][c], b = y;
+      const double flexion_a = loads.rows[last_nonzero][f], flexion_b = loads.rows[i][f];
+      return flexion_a + (flexion_b - flexion_a) * a / (a - b);
     }
     last_nonzero = i;
   }
@@ -176,29 +217,39 @@ std::vector<plot::WrittenFigure> write_inverse_figures(const NumericTable& loads
            {"T_{H-3} (extension)", "hip_torque_extension_bwm"}}),
       "fig3_8_hip_torques");
 
+  // Ligament forces in body weights like the other load figures (N when the run has no body
+  // weight); the N values are loads.csv's <bundle>_N columns.
+  const std::vector<std::string> all_bundles = bundles(loads);
+  const bool ligaments_in_bw =
+      !all_bundles.empty() && has_column(loads, all_bundles.front() + "_bw");
+  const std::string force_label = ligaments_in_bw ? "Force (BW)" : "Force (N)";
+  const std::string force_caption =
+      std::string("Tension F = k eps^{2} for eps > 0, else 0") +
+      (ligaments_in_bw ? ", in body weights (N: the _N columns of loads.csv)." : ".");
   std::vector<Curve> cruciate_strain, cruciate_force, collateral_strain, collateral_force;
-  for (const std::string& b : bundles(loads)) {
+  for (const std::string& b : all_bundles) {
     const std::string name = display_name(b);
     (is_cruciate(b) ? cruciate_strain : collateral_strain).push_back({name, b + "_strain"});
-    (is_cruciate(b) ? cruciate_force : collateral_force).push_back({name, b + "_N"});
+    // In BW like every other load figure (the _N columns are in loads.csv).
+    (is_cruciate(b) ? cruciate_force : collateral_force)
+        .push_back({name, b + (ligaments_in_bw ? "_bw" : "_N")});
   }
   const std::string strain_caption =
       "Strain eps = (L - L_{0}) / L_{0}; a bundle carries force only while eps > 0.";
-  const std::string force_caption = "Tension F = k eps^{2} for eps > 0, else 0.";
   if (!cruciate_strain.empty()) {
     add(flexion_and_time_figure(loads, "Cruciate ligament strains (Outten Fig 3.9)", "Strain (-)",
                                 strain_caption, cruciate_strain),
         "fig3_9_cruciate_strains");
-    add(flexion_and_time_figure(loads, "Cruciate ligament forces (Outten Fig 3.10)", "Force (N)",
-                                force_caption, cruciate_force),
+    add(ligament_force_figure(loads, "Cruciate ligament forces (Outten Fig 3.10)", force_label,
+                              force_caption, cruciate_force),
         "fig3_10_cruciate_forces");
   }
   if (!collateral_strain.empty()) {
     add(flexion_and_time_figure(loads, "Collateral ligament strains (Outten Fig 3.11)",
                                 "Strain (-)", strain_caption, collateral_strain),
         "fig3_11_collateral_strains");
-    add(flexion_and_time_figure(loads, "Collateral ligament forces (Outten Fig 3.12)", "Force (N)",
-                                force_caption, collateral_force),
+    add(ligament_force_figure(loads, "Collateral ligament forces (Outten Fig 3.12)", force_label,
+                              force_caption, collateral_force),
         "fig3_12_collateral_forces");
   }
 

@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config git
           libeigen3-dev libceres-dev libyaml-cpp-dev libcli11-dev libboost-math-dev
           libgtest-dev libbenchmark-dev libplplot-dev plplot-driver-cairo nettle-dev libfcl-dev
-          libsimbody-dev)  # libsimbody-dev: test-only, the independent engine of tests/dynamics
+          libsimbody-dev libpng-dev)  # test-only: libsimbody-dev, the independent engine of
+          # tests/dynamics; libpng-dev, the figure tests read the PNGs they render
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

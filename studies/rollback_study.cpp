@@ -540,10 +540,13 @@ void write_rollback_outputs(const RollbackResult& result, const fs::path& destin
         plot::Panel& panel = shift_figure.panels[k];
         panel.add_series("jointload", x, *ys[k], markers);
         panel.legend = false;
-        // A flat curve (knee loads while no ligament is taut) still gets a readable axis.
-        const auto [lo, hi] = std::minmax_element(ys[k]->begin(), ys[k]->end());
-        const double pad = std::max(0.02 * std::abs(*hi), 0.5 * (*hi - *lo));
-        panel.y_range = plot::AxisRange{*lo - pad, *hi + pad};
+        // A null result (the knee loads while no ligament is taut change by 1e-9 of their value)
+        // stays flat: the y axis spans at least kMinSpanOfPeak of the largest value, so a change
+        // of a few percent looks as small as it is and rounding noise is invisible.
+        constexpr double kMinSpanOfPeak = 0.25;
+        double largest = 0.0;
+        for (const double v : *ys[k]) largest = std::max(largest, std::abs(v));
+        panel.min_y_span = kMinSpanOfPeak * largest;
       }
       run_report.add_figure(
           plot::write_figure(shift_figure, folder / "femur_shift_max_loads", options.figure));

@@ -13,8 +13,8 @@
 //   fig3_6_patellar_forces  F_Q, F_PL, F_PFn, F_PFml (+ medial on the femur)      (BW)
 //   fig3_7_hip_forces       F_H-1 (+ posterior), F_H-2 (+ downward), F_H-3 (+ medial), on the femur
 //   fig3_8_hip_torques      T_H-1 (+ abducting), T_H-2 (+ internal), T_H-3 (+ extending)  (BW m)
-//   fig3_9_cruciate_strains, fig3_10_cruciate_forces (N)      only bundles the subject has
-//   fig3_11_collateral_strains, fig3_12_collateral_forces (N)
+//   fig3_9_cruciate_strains, fig3_10_cruciate_forces (BW)     only bundles the subject has
+//   fig3_11_collateral_strains, fig3_12_collateral_forces (BW; N without a body weight)
 //   fig4_extensor_ratios    F_PL/F_Q and F_PFn/F_Q versus flexion (Gill & O'Connor 1996)
 #include <filesystem>
 #include <string>
@@ -55,6 +55,9 @@ void write_sample_outputs(const SampleStudy& study, const std::filesystem::path&
                           const SampleOutputOptions& options);
 // The same into a folder the caller staged before the run (and commits: `out.commit()`).
 void write_sample_outputs(const SampleStudy& study, OutputFolder& out,
+                          const SampleOutputOptions& options);
+// The same with `loads` = study.run.result.table() already made by the caller (built once).
+void write_sample_outputs(const SampleStudy& study, const NumericTable& loads, OutputFolder& out,
                           const SampleOutputOptions& options);
 
 }  // namespace jointload::studies

@@ -53,8 +53,7 @@ TEST(Figures, LineFigureWritesValidPngSvgPdfOfTheRequestedSize) {
   const fs::path folder = fresh_folder("line");
   FigureOptions options;
   options.formats = {ImageFormat::png, ImageFormat::svg, ImageFormat::pdf};
-  options.width_px = 800;
-  options.height_px = 600;
+  options.set_pixel_size(800, 600);
   const WrittenFigure written = write_figure(sample_force_figure(), folder / "tf", options);
   ASSERT_EQ(written.images.size(), 3u);
   EXPECT_EQ(written.images[0], folder / "tf.png");
@@ -89,8 +88,7 @@ TEST(Figures, MultiPanelFigureAndMarkersOnlySeries) {
     p.zero_line = true;
   }
   FigureOptions options;
-  options.width_px = 1000;
-  options.height_px = 1400;
+  options.set_pixel_size(1000, 1400);
   write_figure(fig, folder / "hip", options);
   const PngSize size = png_size(folder / "hip.png");
   EXPECT_TRUE(size.valid);
@@ -108,8 +106,7 @@ TEST(Figures, BoxFigureWritesValidImages) {
                 {"TKA", {2.09, 2.30, 2.55, 2.80, 3.10, 3.53, 4.56}}};
   FigureOptions options;
   options.formats = {ImageFormat::png, ImageFormat::pdf};
-  options.width_px = 640;
-  options.height_px = 720;
+  options.set_pixel_size(640, 720);
   const WrittenFigure written = write_figure(fig, folder / "box", options);
   const PngSize size = png_size(folder / "box.png");
   EXPECT_TRUE(size.valid);
@@ -133,8 +130,7 @@ TEST(Figures, LineFigureNumbersAreTheGoldenCsv) {
   q.add_series("F_{LCL}", {0.0, 90.0}, {5.3, 1e-9});
   FigureOptions options;
   options.formats = {ImageFormat::png};
-  options.width_px = 400;
-  options.height_px = 300;
+  options.set_pixel_size(400, 300);
   write_figure(fig, folder / "lig", options);
   const std::string expected =
       "# Ligament forces\n"
@@ -237,8 +233,7 @@ TEST(Figures, ConcurrentCallersGetCompleteFiles) {
   const fs::path folder = fresh_folder("threads");
   FigureOptions options;
   options.formats = {ImageFormat::png};
-  options.width_px = 320;
-  options.height_px = 240;
+  options.set_pixel_size(320, 240);
   std::vector<std::thread> threads;
   for (int k = 0; k < 3; ++k)
     threads.emplace_back([&, k] {

@@ -36,8 +36,7 @@ TEST(FigurePanels, BandsReferenceLinesAndShadedIntervalsAreDrawnAndListed) {
   p.add_shaded_interval(0.5, 1.25);
   FigureOptions options;
   options.formats = {ImageFormat::png, ImageFormat::svg};
-  options.width_px = 500;
-  options.height_px = 400;
+  options.set_pixel_size(500, 400);
   write_figure(fig, folder / "b", options);
   EXPECT_TRUE(png_size(folder / "b.png").valid);
   expect_valid_svg(folder / "b.svg");
@@ -87,8 +86,7 @@ TEST(Tornado, WritesImagesAndSortedNumbers) {
               {"Contact ML position", -0.2, 0.25}};
   FigureOptions options;
   options.formats = {ImageFormat::png, ImageFormat::pdf};
-  options.width_px = 900;
-  options.height_px = 600;
+  options.set_pixel_size(900, 600);
   const WrittenFigure written = write_figure(fig, folder / "t", options);
   EXPECT_EQ(written.images.size(), 2u);
   const PngSize size = png_size(folder / "t.png");
@@ -166,8 +164,7 @@ TEST(SpmFigure, ShowsMeansThresholdsAndShadedClusters) {
   const fs::path folder = fresh_folder("spm");
   FigureOptions options;
   options.formats = {ImageFormat::png};
-  options.width_px = 900;
-  options.height_px = 1000;
+  options.set_pixel_size(900, 1000);
   write_figure(fig, folder / "spm", options);
   EXPECT_TRUE(png_size(folder / "spm.png").valid);
 

@@ -41,8 +41,7 @@ TEST(ForwardFigures, WritesTheStandardSetWithNumbersInDrawingUnits) {
   const fs::path folder = fresh_folder("forward");
   const NumericTable results = synthetic_forward_results();
   plot::FigureOptions options;
-  options.width_px = 600;
-  options.height_px = 400;
+  options.set_pixel_size(600, 400);
   const std::vector<plot::WrittenFigure> figures = write_forward_figures(results, folder, options);
   ASSERT_EQ(figures.size(), 4u);
   for (const auto& stem : {"forward_ligament_forces", "forward_contact_force",

@@ -52,8 +52,7 @@ TEST(RunReport, ListsCommandVersionInputHashesNumbersAndFigures) {
   fig.caption = "F_{Q} along the quadriceps tendon.";
   fig.add_panel("Flexion angle (deg)", "Force (BW)").add_series("F_{Q}", {0, 60, 120}, {1, 3, 6});
   plot::FigureOptions options;
-  options.width_px = 300;
-  options.height_px = 200;
+  options.set_pixel_size(300, 200);
   const plot::WrittenFigure written =
       plot::write_figure(fig, folder / "figures" / "quadriceps", options);
 

@@ -12,8 +12,10 @@
 
 #include "common/error.hpp"
 #include "common/output.hpp"
+#include "common/table.hpp"
 #include "kinematics_input/registration_table.hpp"
 #include "studies/rollback_study.hpp"
+#include "tests/image_checks.hpp"
 
 namespace jointload::studies {
 namespace {
@@ -244,6 +246,40 @@ TEST_F(RollbackStudy, EditedImagesAndFemurShiftCasesAreRecorded) {
     }
     EXPECT_EQ(c.tf_axial_bw.size(), 101u);
   }
+}
+
+// Issue 16's rollback figures, as written: Fig 3.15's title ran off both edges of the page, and the
+// femur-shift figure zoomed the unchanged knee loads (1e-9 of their value) to fill the panel.
+TEST_F(RollbackStudy, FiguresKeepTheTitleOnThePageAndANullResultFlat) {
+  const std::filesystem::path folder = testing::fresh_folder("rollback_figures");
+  RollbackOutputOptions options;
+  options.figure.formats = {plot::ImageFormat::png, plot::ImageFormat::svg};
+  write_rollback_outputs(*result_, folder / "out", options);
+  const testing::GreyImage title =
+      testing::read_grey_png(folder / "out" / "fig3_15_max_tf_vs_translation.png");
+  ASSERT_GT(title.width, 0u);
+  const testing::InkBox top = testing::ink_box(title, 0, title.height / 6);
+  ASSERT_TRUE(top.any);
+  EXPECT_GE(top.x0, title.width / 100);
+  EXPECT_LE(top.x1, title.width - 1 - title.width / 100);
+
+  // The TF panel (leftmost third of the page): its y tick labels (right-aligned) span at least a
+  // fifth of the maximum load, and the flat line sits inside them.
+  const auto texts = testing::svg_texts(folder / "out" / "femur_shift_max_loads.svg");
+  double page_width = 0.0;
+  for (const auto& t : texts) page_width = std::max(page_width, t.x);
+  std::vector<double> ticks;
+  for (const auto& t : texts) {
+    double value = 0.0;
+    if (t.x < page_width / 3.0 && t.anchor == "end" && parse_double(t.text, value))
+      ticks.push_back(value);
+  }
+  ASSERT_GE(ticks.size(), 2u);
+  const auto [lo, hi] = std::minmax_element(ticks.begin(), ticks.end());
+  const double tf = result_->in_vivo().tf_axial.value;
+  EXPECT_GE(*hi - *lo, 0.2 * tf) << *lo << " .. " << *hi;
+  EXPECT_LT(*lo, tf);
+  EXPECT_GT(*hi, tf);
 }
 
 TEST(RollbackStudyInput, NonFiniteValuesAreRejected) {

@@ -79,8 +79,7 @@ NumericTable synthetic_loads(bool cruciates, int frames) {
 plot::FigureOptions small_png() {
   plot::FigureOptions o;
   o.formats = {plot::ImageFormat::png};
-  o.width_px = 480;
-  o.height_px = 360;
+  o.set_pixel_size(480, 360);
   return o;
 }
 
