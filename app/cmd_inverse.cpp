@@ -40,6 +40,7 @@ void run(const InverseOptions& o) {
   options.frames = o.frames;
   options.audit = o.audit;
   options.frame = lowerlimb::load_frame_from_text(o.frame, "--frame");
+  options.threads = 0;  // every core: one run, many frames
   const lowerlimb::InverseRun result =
       lowerlimb::run_inverse(loaded.subject, loaded.kinematics, options);
   // One line per kind of doubt; --strict makes the first an error (report/plausibility.hpp).
@@ -60,7 +61,7 @@ void run(const InverseOptions& o) {
   output.thesis_reference = o.subject.empty() && o.parameters.empty();  // the bundled inputs
   output.command = "jointload inverse";
   output.warnings = warnings;
-  studies::write_sample_outputs(study, out, output);
+  studies::write_sample_outputs(study, loads, out, output);
   out.commit();
   if (o.quiet) return;
   // Lift-off is a result of the two-point split, not a failure: a note once the set is written.

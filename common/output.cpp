@@ -49,16 +49,27 @@ class FdBuffer : public std::streambuf {
     return traits_type::not_eof(c);
   }
   int sync() override { return flush_buffer() ? 0 : -1; }
+  // A write larger than the buffer goes to the file directly (a table's blocks are megabytes):
+  // no copy through the buffer.
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    if (n < static_cast<std::streamsize>(buffer_.size())) return std::streambuf::xsputn(s, n);
+    if (!flush_buffer() || !write_all(s, static_cast<std::size_t>(n))) return 0;
+    return n;
+  }
 
  private:
-  bool flush_buffer() {
-    const char* p = pbase();
-    while (p < pptr()) {
-      const ssize_t n = ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+  bool write_all(const char* p, std::size_t size) {
+    const char* end = p + size;
+    while (p < end) {
+      const ssize_t n = ::write(fd_, p, static_cast<std::size_t>(end - p));
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) return false;
       p += n;
     }
+    return true;
+  }
+  bool flush_buffer() {
+    if (!write_all(pbase(), static_cast<std::size_t>(pptr() - pbase()))) return false;
     setp(buffer_.data(), buffer_.data() + buffer_.size());
     return true;
   }
@@ -139,16 +150,24 @@ std::vector<double> NumericTable::column(const std::string& name) const {
 
 namespace {
 
+// The longest shortest-round-trip text of a double ("-2.2250738585072014e-308"), with room to
+// spare.
+constexpr std::size_t kMaxNumberChars = 32;
+
+// format_number's text written at `at`, which has kMaxNumberChars of room; returns the end.
+char* put_number(char* at, double value) {
+  if (value == 0.0) {  // also folds -0
+    *at = '0';
+    return at + 1;
+  }
+  return std::to_chars(at, at + kMaxNumberChars, value).ptr;
+}
+
 // format_number's text appended to `out` (the table writers call it per number, with no temporary
 // string).
 void append_number(std::string& out, double value) {
-  if (value == 0.0) {  // also folds -0
-    out.push_back('0');
-    return;
-  }
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  out.append(buffer, result.ptr);
+  char buffer[kMaxNumberChars];
+  out.append(buffer, put_number(buffer, value));
 }
 
 }  // namespace
@@ -226,30 +245,86 @@ std::string storage_label(const std::string& text) {
   return out;
 }
 
-// The rows as text in blocks of consecutive rows, formatted on every core (a 100,000-frame run is
-// some 7 million numbers per file, and formatting them was most of the run's time). The blocks
-// are the same bytes whatever the thread count.
-std::vector<std::string> formatted_rows(const NumericTable& table, char delimiter) {
-  constexpr std::size_t kRowsPerBlock = 2048;
-  const std::size_t rows = table.rows.size();
-  std::vector<std::string> blocks((rows + kRowsPerBlock - 1) / kRowsPerBlock);
-  parallel_for(blocks.size(), 0, [&](std::size_t b) {
-    std::string& text = blocks[b];
-    const std::size_t last = std::min(rows, (b + 1) * kRowsPerBlock);
-    for (std::size_t r = b * kRowsPerBlock; r < last; ++r) {
-      const std::vector<double>& row = table.rows[r];
-      for (std::size_t c = 0; c < row.size(); ++c) {
-        if (c) text.push_back(delimiter);
-        append_number(text, row[c]);
-      }
-      text.push_back('\n');
+// Text of consecutive rows in a reusable buffer: sized for the longest numbers, grown only when
+// a block needs more, never zero-filled (only the bytes written are touched).
+class TextBlock {
+ public:
+  char* reserve(std::size_t room) {
+    if (room > capacity_) {
+      text_.reset(new char[room]);
+      capacity_ = room;
     }
-  });
-  return blocks;
+    return text_.get();
+  }
+  void set_size(std::size_t size) { size_ = size; }
+  const char* data() const { return text_.get(); }
+  std::size_t size() const { return size_; }
+
+ private:
+  std::unique_ptr<char[]> text_;
+  std::size_t capacity_ = 0;
+  std::size_t size_ = 0;
+};
+
+// Rows [first, last), numbers separated by `delimiter`, each row ending in a newline.
+void format_block(const NumericTable& table, std::size_t first, std::size_t last, char delimiter,
+                  TextBlock& block) {
+  std::size_t room = 1;
+  for (std::size_t r = first; r < last; ++r) room += table.rows[r].size() * (kMaxNumberChars + 1);
+  char* const start = block.reserve(room);
+  char* at = start;
+  for (std::size_t r = first; r < last; ++r) {
+    const std::vector<double>& row = table.rows[r];
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      if (c) *at++ = delimiter;
+      at = put_number(at, row[c]);
+    }
+    *at++ = '\n';
+  }
+  block.set_size(static_cast<std::size_t>(at - start));
 }
 
-void write_header_and_rows(std::ostream& out, const std::vector<std::string>& columns,
-                           const std::vector<std::string>& blocks, char delimiter) {
+// One file receiving the table's rows with its delimiter.
+struct RowSink {
+  std::ostream* out;
+  char delimiter;
+};
+
+// The rows of `table` into every sink, the numbers formatted once. Work goes in rounds: a few
+// blocks of consecutive rows are formatted on every core (the first sink's text; the others get
+// a copy with their delimiter, as a number's text holds none), then each sink's worker writes
+// them in order. The buffers are reused from round to round, so a 100,000-frame table costs a
+// few megabytes of text at a time, not the file sizes. The bytes do not depend on the thread
+// count.
+void write_rows(const NumericTable& table, const std::vector<RowSink>& sinks) {
+  constexpr std::size_t kRowsPerBlock = 2048;
+  const std::size_t rows = table.rows.size();
+  const std::size_t blocks = (rows + kRowsPerBlock - 1) / kRowsPerBlock;
+  const std::size_t per_round = 2 * worker_count(0, blocks);
+  std::vector<std::vector<TextBlock>> text(per_round);
+  for (std::vector<TextBlock>& block : text) block.resize(sinks.size());
+  for (std::size_t round_first = 0; round_first < blocks; round_first += per_round) {
+    const std::size_t in_round = std::min(per_round, blocks - round_first);
+    parallel_for(in_round, 0, [&](std::size_t k) {
+      const std::size_t first = (round_first + k) * kRowsPerBlock;
+      std::vector<TextBlock>& block = text[k];
+      format_block(table, first, std::min(rows, first + kRowsPerBlock), sinks[0].delimiter,
+                   block[0]);
+      for (std::size_t s = 1; s < sinks.size(); ++s) {
+        char* copy = block[s].reserve(block[0].size() + 1);
+        std::replace_copy(block[0].data(), block[0].data() + block[0].size(), copy,
+                          sinks[0].delimiter, sinks[s].delimiter);
+        block[s].set_size(block[0].size());
+      }
+    });
+    parallel_for(sinks.size(), static_cast<unsigned>(sinks.size()), [&](std::size_t s) {
+      for (std::size_t k = 0; k < in_round; ++k)
+        sinks[s].out->write(text[k][s].data(), static_cast<std::streamsize>(text[k][s].size()));
+    });
+  }
+}
+
+void write_header(std::ostream& out, const std::vector<std::string>& columns, char delimiter) {
   std::string header;
   for (std::size_t c = 0; c < columns.size(); ++c) {
     if (c) header.push_back(delimiter);
@@ -257,8 +332,6 @@ void write_header_and_rows(std::ostream& out, const std::vector<std::string>& co
   }
   header.push_back('\n');
   out.write(header.data(), static_cast<std::streamsize>(header.size()));
-  for (const std::string& block : blocks)
-    out.write(block.data(), static_cast<std::streamsize>(block.size()));
 }
 
 std::vector<std::string> storage_labels(const NumericTable& table, const std::string& time_column) {
@@ -302,7 +375,8 @@ void require_finite(double value, const std::string& what) {
 
 void write_csv(const std::filesystem::path& path, const NumericTable& table) {
   AtomicFile file(path);
-  write_header_and_rows(file.stream(), table.columns, formatted_rows(table, ','), ',');
+  write_header(file.stream(), table.columns, ',');
+  write_rows(table, {{&file.stream(), ','}});
   file.commit();
 }
 
@@ -310,23 +384,23 @@ void write_sto(const std::filesystem::path& path, const NumericTable& table,
                const std::string& name, const std::string& time_column, bool in_degrees) {
   AtomicFile file(path);
   write_storage_header(file.stream(), table, name, in_degrees);
-  write_header_and_rows(file.stream(), storage_labels(table, time_column),
-                        formatted_rows(table, '\t'), '\t');
+  write_header(file.stream(), storage_labels(table, time_column), '\t');
+  write_rows(table, {{&file.stream(), '\t'}});
   file.commit();
 }
 
 void write_csv_and_sto(const std::filesystem::path& csv_path, const std::filesystem::path& sto_path,
                        const NumericTable& table, const std::string& name,
                        const std::string& time_column, bool in_degrees) {
-  std::vector<std::string> blocks = formatted_rows(table, ',');
+  // The numbers are formatted once and both files written side by side; neither is in place
+  // before both were written.
   AtomicFile csv(csv_path);
-  write_header_and_rows(csv.stream(), table.columns, blocks, ',');
-  csv.commit();
-  // A number's text holds no comma, so the .sto body is the CSV's with tabs.
-  for (std::string& block : blocks) std::replace(block.begin(), block.end(), ',', '\t');
   AtomicFile sto(sto_path);
+  write_header(csv.stream(), table.columns, ',');
   write_storage_header(sto.stream(), table, name, in_degrees);
-  write_header_and_rows(sto.stream(), storage_labels(table, time_column), blocks, '\t');
+  write_header(sto.stream(), storage_labels(table, time_column), '\t');
+  write_rows(table, {{&csv.stream(), ','}, {&sto.stream(), '\t'}});
+  csv.commit();
   sto.commit();
 }
 

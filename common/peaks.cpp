@@ -33,4 +33,19 @@ ColumnExtremes column_extremes(const NumericTable& table, const std::string& col
   return e;
 }
 
+std::vector<ColumnExtremes> all_column_extremes(const NumericTable& table) {
+  std::vector<ColumnExtremes> extremes(table.columns.size());
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const std::vector<double>& row = table.rows[r];
+    for (std::size_t c = 0; c < extremes.size(); ++c) {
+      ColumnExtremes& e = extremes[c];
+      const double v = row[c];
+      if (!e.found || v > e.max) e.max = v, e.max_row = r;
+      if (!e.found || v < e.min) e.min = v, e.min_row = r;
+      e.found = true;
+    }
+  }
+  return extremes;
+}
+
 }  // namespace jointload

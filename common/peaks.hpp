@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "common/output.hpp"
 
@@ -21,5 +22,8 @@ struct ColumnExtremes {
 // Throws InputError naming the column and the available columns when it is absent.
 ColumnExtremes column_extremes(const NumericTable& table, const std::string& column,
                                const std::function<bool(std::size_t row)>& keep = {});
+// Every column's extremes, in column order, in one pass over the rows (the same result as
+// column_extremes per column; a long table is read once, row by row).
+std::vector<ColumnExtremes> all_column_extremes(const NumericTable& table);
 
 }  // namespace jointload

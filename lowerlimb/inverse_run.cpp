@@ -17,6 +17,7 @@ InverseRun run_inverse(const InverseModel& model, const InverseRunOptions& optio
   model::RunOptions run_options;
   run_options.body_weight_N = run.body_weight_N;
   run_options.audit = options.audit || options.frame != LoadFrame::tibia;
+  run_options.threads = options.threads;
   run.result = model::run_frames(model.model, times, run_options);
   if (options.frame != LoadFrame::tibia) {
     add_load_frame_columns(run.result, options.frame);

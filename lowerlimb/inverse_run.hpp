@@ -24,6 +24,9 @@ struct InverseRunOptions {
   // Other than tibia: the tf force and torque also in that frame (lowerlimb/load_frames.hpp).
   LoadFrame frame = LoadFrame::tibia;
   std::string model_description;  // empty: the bundled Outten model
+  // Threads for the frames (0: every core; model::RunOptions::threads): the same result for any
+  // count. 1 inside the studies, which already run one inverse run per core.
+  unsigned threads = 1;
 };
 
 struct InverseRun {

@@ -1,6 +1,9 @@
 #include "model/run_result.hpp"
 
+#include <algorithm>
+
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 
 namespace jointload::model {
 
@@ -35,13 +38,21 @@ NumericTable RunResult::table() const {
   }
   for (const std::size_t c : normalised) t.columns.push_back(schema.columns[c].normalised_name());
   const std::size_t width = schema.columns.size();
-  t.rows.reserve(frames);
-  for (std::size_t f = 0; f < frames; ++f) {
-    std::vector<double> row(values.begin() + static_cast<std::ptrdiff_t>(f * width),
-                            values.begin() + static_cast<std::ptrdiff_t>((f + 1) * width));
-    for (const std::size_t c : normalised) row.push_back(row[c] / body_weight_N);
-    t.rows.push_back(std::move(row));
-  }
+  const std::size_t table_width = t.columns.size();
+  t.rows.resize(frames);
+  // Rows are built in blocks on every core (a long run has 100,000 of them); each row is a pure
+  // function of its frame, so the table is the same whatever the thread count.
+  constexpr std::size_t kRowsPerBlock = 4096;
+  parallel_for((frames + kRowsPerBlock - 1) / kRowsPerBlock, 0, [&](std::size_t b) {
+    const std::size_t last = std::min(frames, (b + 1) * kRowsPerBlock);
+    for (std::size_t f = b * kRowsPerBlock; f < last; ++f) {
+      std::vector<double>& row = t.rows[f];
+      row.reserve(table_width);
+      row.assign(values.begin() + static_cast<std::ptrdiff_t>(f * width),
+                 values.begin() + static_cast<std::ptrdiff_t>((f + 1) * width));
+      for (const std::size_t c : normalised) row.push_back(row[c] / body_weight_N);
+    }
+  });
   return t;
 }
 

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 
 namespace jointload::model {
 namespace {
@@ -111,6 +112,36 @@ std::string describe(const Model& model, const FrameStatus& status, const std::s
   return kane::describe(model.kane, status.solve, context);
 }
 
+namespace {
+
+// Frames [first, last) with their own Data into run.values (already sized); warnings and the
+// largest condition estimate into the block's own slots. Throws at the block's first failure.
+struct BlockOutcome {
+  std::vector<std::string> warnings;
+  double max_condition_estimate = 0.0;
+};
+
+void solve_block(const Model& model, const std::vector<double>& times, std::size_t first,
+                 std::size_t last, const RunOptions& options, RunResult& run,
+                 BlockOutcome& outcome) {
+  Data data(model);
+  const std::size_t width = model.schema.columns.size();
+  for (std::size_t f = first; f < last; ++f) {
+    const int frame = static_cast<int>(f);
+    const FrameStatus& status = solve_frame(model, data, times[f], options.solve);
+    if (!status.ok()) throw NumericalError(describe(model, status, frame_context(frame, times[f])));
+    if (status.ill_conditioned())
+      outcome.warnings.push_back(describe(model, status, frame_context(frame, times[f])));
+    if (std::isfinite(status.solve.condition_estimate))
+      outcome.max_condition_estimate =
+          std::max(outcome.max_condition_estimate, status.solve.condition_estimate);
+    std::copy(data.row.begin(), data.row.end(),
+              run.values.begin() + static_cast<std::ptrdiff_t>(f * width));
+  }
+}
+
+}  // namespace
+
 RunResult run_frames(const Model& model, const std::vector<double>& times,
                      const RunOptions& options) {
   RunResult run;
@@ -118,12 +149,27 @@ RunResult run_frames(const Model& model, const std::vector<double>& times,
   run.schema = model.schema;
   run.body_weight_N = options.body_weight_N;
   run.frames = times.size();
-  run.values.reserve(times.size() * model.schema.columns.size());
-  if (options.audit) {
-    add_audit_header(run);
-    for (int b = 0; b < model.kane.body_count(); ++b)
-      run.audit_body_names.push_back(model.kane.body_name(kane::BodyId{b}));
+  if (!options.audit) {
+    // Blocks of consecutive frames; parallel_for rethrows the lowest failing block's error, and a
+    // block stops at its first failure, so the error names the first failing frame of the run.
+    constexpr std::size_t kFramesPerBlock = 4096;
+    const std::size_t blocks = (times.size() + kFramesPerBlock - 1) / kFramesPerBlock;
+    run.values.resize(times.size() * model.schema.columns.size());
+    std::vector<BlockOutcome> outcomes(blocks);
+    parallel_for(blocks, options.threads, [&](std::size_t b) {
+      solve_block(model, times, b * kFramesPerBlock,
+                  std::min(times.size(), (b + 1) * kFramesPerBlock), options, run, outcomes[b]);
+    });
+    for (BlockOutcome& o : outcomes) {
+      for (std::string& w : o.warnings) run.warnings.push_back(std::move(w));
+      run.max_condition_estimate = std::max(run.max_condition_estimate, o.max_condition_estimate);
+    }
+    return run;
   }
+  run.values.reserve(times.size() * model.schema.columns.size());
+  add_audit_header(run);
+  for (int b = 0; b < model.kane.body_count(); ++b)
+    run.audit_body_names.push_back(model.kane.body_name(kane::BodyId{b}));
   Data data(model);
   std::vector<kane::ResolvedLoad> resolved;
   std::map<std::string, int> load_ids;
@@ -137,7 +183,7 @@ RunResult run_frames(const Model& model, const std::vector<double>& times,
       run.max_condition_estimate =
           std::max(run.max_condition_estimate, status.solve.condition_estimate);
     run.values.insert(run.values.end(), data.row.begin(), data.row.end());
-    if (options.audit) add_audit_rows(model, data, frame, times[f], resolved, load_ids, run);
+    add_audit_rows(model, data, frame, times[f], resolved, load_ids, run);
   }
   return run;
 }

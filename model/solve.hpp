@@ -25,11 +25,15 @@ struct RunOptions {
   double body_weight_N = 0.0;  // > 0: normalised (*_bw, *_bwm) copies in the result's table
   bool audit = false;          // per-body motion and every load per frame (Newton-Euler check)
   kane::SolveOptions solve;
+  // Worker threads for the frames (0: every core). Frames are independent (elements hold no state
+  // between frames, model/model.hpp), so the result is the same bytes for any count; runs with
+  // audit tables are solved on one thread.
+  unsigned threads = 1;
 };
 
-// Solves every time in order. Throws NumericalError naming the frame when a frame has no
-// result (singular, rank deficient, a model's own failure); ill-conditioned frames are solved
-// and listed in RunResult::warnings.
+// Solves every time (in order, or in blocks of consecutive frames on `threads` workers). Throws
+// NumericalError naming the first frame that has no result (singular, rank deficient, a model's own
+// failure); ill-conditioned frames are solved and listed in RunResult::warnings.
 RunResult run_frames(const Model& model, const std::vector<double>& times,
                      const RunOptions& options);
 

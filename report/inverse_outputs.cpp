@@ -21,6 +21,11 @@ std::vector<std::string> subject_input_files(const kin::Subject& subject) {
 
 void write_inverse_outputs(const lowerlimb::InverseRun& run, const kin::Subject& subject,
                            const std::filesystem::path& folder) {
+  write_inverse_outputs(run, subject, run.result.table(), folder);
+}
+
+void write_inverse_outputs(const lowerlimb::InverseRun& run, const kin::Subject& subject,
+                           const NumericTable& loads, const std::filesystem::path& folder) {
   RunOutputInfo info;
   info.heading =
       "jointload inverse: peak of every loads.csv column (signs: lowerlimb/conventions.hpp)";
@@ -33,7 +38,7 @@ void write_inverse_outputs(const lowerlimb::InverseRun& run, const kin::Subject&
                  {"facing", kin::to_string(subject.facing)}};
   if (!subject.provenance.empty()) info.header.emplace_back("provenance", subject.provenance);
   info.numbers = {{"body_weight_N", run.body_weight_N}};
-  write_run_outputs(run.result, info, folder);
+  write_run_outputs(run.result, loads, info, folder);
 }
 
 }  // namespace jointload::report

@@ -19,5 +19,8 @@ std::vector<std::string> subject_input_files(const kin::Subject& subject);
 // run's staging folder, common/output_folder.hpp).
 void write_inverse_outputs(const lowerlimb::InverseRun& run, const kin::Subject& subject,
                            const std::filesystem::path& folder);
+// The same with `loads` = run.result.table() already made by the caller.
+void write_inverse_outputs(const lowerlimb::InverseRun& run, const kin::Subject& subject,
+                           const NumericTable& loads, const std::filesystem::path& folder);
 
 }  // namespace jointload::report

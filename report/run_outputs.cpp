@@ -38,7 +38,11 @@ void write_audit_csv(const std::filesystem::path& path, const NumericTable& tabl
 
 void write_run_outputs(const model::RunResult& result, const RunOutputInfo& info,
                        const std::filesystem::path& folder) {
-  const NumericTable loads = result.table();
+  write_run_outputs(result, result.table(), info, folder);
+}
+
+void write_run_outputs(const model::RunResult& result, const NumericTable& loads,
+                       const RunOutputInfo& info, const std::filesystem::path& folder) {
   // No result file holds a non-finite number: an overflow is an error naming frame and quantity.
   require_finite(loads, "loads");
   if (!result.audit_bodies.columns.empty()) {
@@ -79,10 +83,12 @@ void write_run_outputs(const model::RunResult& result, const RunOutputInfo& info
   }
   y.end_map();
   y.key("peaks").begin_map();
-  for (const std::string& name : loads.columns) {
+  const std::vector<ColumnExtremes> extremes = all_column_extremes(loads);
+  for (std::size_t c = 0; c < loads.columns.size(); ++c) {
+    const std::string& name = loads.columns[c];
     if (std::find(info.located_by.begin(), info.located_by.end(), name) != info.located_by.end())
       continue;
-    const ColumnExtremes e = column_extremes(loads, name);
+    const ColumnExtremes& e = extremes[c];
     y.key(name).begin_flow_map().key("peak").value(e.peak());
     for (std::size_t l = 0; l < located.size(); ++l)
       y.key(info.located_by[l] == "t" ? "t_at_peak" : info.located_by[l] + "_at_peak")

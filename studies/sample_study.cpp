@@ -36,7 +36,11 @@ void write_sample_outputs(const SampleStudy& study, const fs::path& destination,
 
 void write_sample_outputs(const SampleStudy& study, OutputFolder& out,
                           const SampleOutputOptions& options) {
-  const NumericTable loads = study.run.result.table();
+  write_sample_outputs(study, study.run.result.table(), out, options);
+}
+
+void write_sample_outputs(const SampleStudy& study, const NumericTable& loads, OutputFolder& out,
+                          const SampleOutputOptions& options) {
   const std::vector<std::string> inputs = report::subject_input_files(study.subject);
   for (const std::string& file : inputs) out.protect_input(file);
   const fs::path& folder = out.staging();
@@ -56,7 +60,7 @@ void write_sample_outputs(const SampleStudy& study, OutputFolder& out,
   for (const std::string& w : options.warnings) run_report.add_note("Warning: " + w);
   for (const std::string& w : lowerlimb::lift_off_warnings(study.run.result, "flexion_deg"))
     run_report.add_note("Note: " + w + " (two-point split, lowerlimb/compartment_split.hpp).");
-  report::write_inverse_outputs(study.run, study.subject, folder);
+  report::write_inverse_outputs(study.run, study.subject, loads, folder);
   if (options.plots)
     for (const plot::WrittenFigure& f :
          report::write_inverse_figures(loads, folder, options.figure))

@@ -91,6 +91,30 @@ TEST(InverseModel, NewtonEulerResidualsVanishOnBundledSubjects) {
   }
 }
 
+// Frames are solved in blocks on several threads (model::RunOptions::threads): the same bytes as
+// one thread, and as the frame-by-frame serial run with the audit (which stays serial), over a
+// run of several blocks.
+TEST(InverseModel, ThreadCountDoesNotChangeTheResult) {
+  const LoadedSubject s = load_subject(subject_path("sample_normal.yaml"));
+  InverseRunOptions options;
+  options.frames = 9001;  // three blocks of 4096 frames
+  options.threads = 1;
+  const InverseRun one = run_inverse(s.subject, s.kinematics, options);
+  options.threads = 3;
+  const InverseRun three = run_inverse(s.subject, s.kinematics, options);
+  options.threads = 1;
+  options.audit = true;
+  const InverseRun serial = run_inverse(s.subject, s.kinematics, options);
+  ASSERT_EQ(one.result.values.size(), 9001u * one.result.schema.columns.size());
+  EXPECT_EQ(one.result.values, three.result.values);
+  EXPECT_EQ(one.result.values, serial.result.values);
+  EXPECT_EQ(one.result.warnings, three.result.warnings);
+  EXPECT_EQ(one.result.max_condition_estimate, three.result.max_condition_estimate);
+  EXPECT_EQ(one.result.max_condition_estimate, serial.result.max_condition_estimate);
+  const NumericTable a = one.result.table(), b = three.result.table();
+  EXPECT_EQ(a.rows, b.rows);
+}
+
 // The same registration expressed for a right knee facing left and a left knee facing right.
 TEST(InverseModel, MirroredSubjectGivesIdenticalLoads) {
   const LoadedSubject base = load_subject(subject_path("sample_normal.yaml"));
