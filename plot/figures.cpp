@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <numeric>
 #include <stdexcept>
@@ -384,10 +385,62 @@ std::string markdown_text(const std::string& marked_up) {
   return rewrite_markup(marked_up, "<sub>", "</sub>", "<sup>", "</sup>", true);
 }
 
-WrittenFigure write_figure(const LineFigure& figure, const std::filesystem::path& stem,
+LineSeries decimated(const LineSeries& series, std::size_t max_points) {
+  const std::size_t n = series.x.size();
+  if (max_points < 4 || n <= max_points || !series.style.line || series.y.size() != n)
+    return series;
+  LineSeries out;
+  out.label = series.label;
+  out.style = series.style;
+  const auto keep = [&](std::size_t i) {
+    out.x.push_back(series.x[i]);
+    out.y.push_back(series.y[i]);
+  };
+  const std::size_t bucket = (n + max_points / 2 - 1) / (max_points / 2);  // two points each
+  const auto finite = [&](std::size_t i) {
+    return std::isfinite(series.x[i]) && std::isfinite(series.y[i]);
+  };
+  keep(0);
+  for (std::size_t first = 1; first + 1 < n; first += bucket) {
+    const std::size_t last = std::min(n - 1, first + bucket);  // [first, last)
+    std::size_t low = last, high = last;
+    bool broken = false;
+    for (std::size_t i = first; i < last; ++i) {
+      if (!finite(i)) {
+        broken = true;
+        continue;
+      }
+      if (low == last || series.y[i] < series.y[low]) low = i;
+      if (high == last || series.y[i] > series.y[high]) high = i;
+    }
+    if (low != last) keep(std::min(low, high));
+    if (broken) {  // the line breaks here, as in the full series
+      out.x.push_back(std::numeric_limits<double>::quiet_NaN());
+      out.y.push_back(std::numeric_limits<double>::quiet_NaN());
+    }
+    if (high != low && low != last) keep(std::max(low, high));
+  }
+  keep(n - 1);
+  return out;
+}
+
+namespace {
+
+// The figure as drawn: long line series decimated (FigureOptions::max_points_per_series).
+LineFigure drawn_figure(const LineFigure& figure, std::size_t max_points) {
+  LineFigure drawn = figure;
+  for (Panel& panel : drawn.panels)
+    for (LineSeries& s : panel.series) s = decimated(s, max_points);
+  return drawn;
+}
+
+}  // namespace
+
+WrittenFigure write_figure(const LineFigure& full_figure, const std::filesystem::path& stem,
                            const FigureOptions& options) {
-  validate(figure);
+  validate(full_figure);
   check_options(options);
+  const LineFigure figure = drawn_figure(full_figure, options.max_points_per_series);
   std::optional<AtomicFile> numbers;
   if (options.write_numbers) {
     if (stem.has_parent_path()) ensure_directory(stem.parent_path());

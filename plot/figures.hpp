@@ -183,6 +183,11 @@ struct FigureOptions {
   // default size; the journal sizes use 8 pt.
   double font_pt = 0.0;
   bool write_numbers = true;  // the .csv beside the images
+  // A line series longer than this is drawn (and listed in the .csv) decimated: per bucket of
+  // consecutive points, the lowest and the highest in their order, the first and last points, and
+  // every break; peaks and the curve's envelope stay as they are, so a 100,000-frame run draws
+  // as fast as a short one (its every number is in the result tables). 0: never decimate.
+  std::size_t max_points_per_series = 4000;
 
   int width_px() const;  // PNG size: round(mm / 25.4 * dpi)
   int height_px() const;
@@ -227,6 +232,11 @@ WrittenFigure write_figure(const BoxFigure& figure, const std::filesystem::path&
 // Also std::invalid_argument for no bars, a non-finite bound or low > high.
 WrittenFigure write_figure(const TornadoFigure& figure, const std::filesystem::path& stem,
                            const FigureOptions& options = {});
+
+// The points `write_figure` draws for one series (FigureOptions::max_points_per_series): all of
+// them when there are at most `max_points` (or max_points is 0, or the series has no line),
+// else the decimation described there.
+LineSeries decimated(const LineSeries& series, std::size_t max_points);
 
 // Text markup helpers (see the top of this file).
 std::string plain_text(const std::string& marked_up);  // "F_{TF-1}" -> "F_TF-1"

@@ -233,5 +233,55 @@ TEST(PrintFigures, ALegendStaysInsideTheAxesClearOfTheTicks) {
   }
 }
 
+// A 100,000-point series is drawn decimated (FigureOptions::max_points_per_series): the envelope
+// and the peaks stay, a break stays a break, and the .csv lists the points drawn.
+TEST(PrintFigures, LongSeriesAreDecimatedKeepingPeaksAndBreaks) {
+  const std::size_t n = 100000;
+  LineSeries s;
+  s.label = "long";
+  for (std::size_t i = 0; i < n; ++i) {
+    s.x.push_back(static_cast<double>(i));
+    s.y.push_back(std::sin(0.001 * static_cast<double>(i)));
+  }
+  s.y[31415] = 7.0;   // a one-frame spike
+  s.y[77777] = -5.0;  // and a dip
+  s.y[50000] = NAN;   // a break
+  const LineSeries d = decimated(s, 4000);
+  EXPECT_LE(d.x.size(), 4003u);
+  EXPECT_GE(d.x.size(), 3900u);
+  EXPECT_EQ(*std::max_element(
+                d.y.begin(), d.y.end(),
+                [](double a, double b) { return std::isnan(a) || (!std::isnan(b) && a < b); }),
+            7.0);
+  bool dip = false, gap = false;
+  for (std::size_t i = 0; i < d.y.size(); ++i) {
+    dip = dip || d.y[i] == -5.0;
+    gap = gap || std::isnan(d.y[i]);
+    if (i > 0 && !std::isnan(d.x[i]) && !std::isnan(d.x[i - 1])) {
+      EXPECT_LT(d.x[i - 1], d.x[i]);
+    }
+  }
+  EXPECT_TRUE(dip);
+  EXPECT_TRUE(gap);
+  EXPECT_EQ(d.x.front(), 0.0);
+  EXPECT_EQ(d.x.back(), static_cast<double>(n - 1));
+  // Short series, markers-only series and 0 (never) are left whole.
+  EXPECT_EQ(decimated(s, 0).x.size(), n);
+  LineSeries markers = s;
+  markers.style.line = false;
+  EXPECT_EQ(decimated(markers, 4000).x.size(), n);
+
+  const fs::path folder = fresh_folder("print_decimated");
+  LineFigure fig;
+  fig.add_panel("Frame", "Value").series.push_back(s);
+  FigureOptions options;
+  options.formats = {ImageFormat::png};
+  write_figure(fig, folder / "f", options);
+  const Table numbers = read_csv((folder / "f.csv").string());
+  EXPECT_LE(numbers.rows(), 4003u);
+  const std::vector<double> y = numbers.numbers("y");
+  EXPECT_EQ(*std::max_element(y.begin(), y.end()), 7.0);
+}
+
 }  // namespace
 }  // namespace jointload::plot
