@@ -278,6 +278,7 @@ struct ForwardSensitivityCliOptions : CommonOptions {
 
 void run_forward_sensitivity(const ForwardSensitivityCliOptions& o) {
   OutputFolder::require_usable(o.output);
+  const plot::FigureOptions figure = figure_options(o.figure);
   studies::ForwardSensitivityOptions options;
   options.samples = o.samples;
   options.seed = o.seed;
@@ -287,7 +288,7 @@ void run_forward_sensitivity(const ForwardSensitivityCliOptions& o) {
   const std::string path = o.input.empty() ? lowerlimb::default_forward_case_path() : o.input;
   const studies::ForwardSensitivityResult result =
       studies::run_forward_sensitivity_study(path, options);
-  studies::write_forward_sensitivity_outputs(result, o.output, o.plots);
+  studies::write_forward_sensitivity_outputs(result, o.output, o.plots, figure);
   if (o.quiet) return;
   std::cout << "jointload study forward-sensitivity: " << result.samples.rows() << " samples of "
             << result.inputs.size() << " inputs, " << seconds_text(result.seconds) << " on "
