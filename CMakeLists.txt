@@ -98,7 +98,7 @@ jointload_library(forces USES common numerics EXTERNAL Eigen3::Eigen Ceres::cere
 jointload_library(kinematics_input USES common numerics EXTERNAL Ceres::ceres yaml-cpp)
 jointload_library(model USES common kane forces numerics)
 jointload_library(dynamics USES common kane forces numerics EXTERNAL Eigen3::Eigen Ceres::ceres)
-jointload_library(lowerlimb USES common kane forces model kinematics_input numerics EXTERNAL Boost::boost)
+jointload_library(lowerlimb USES common kane forces dynamics model kinematics_input numerics EXTERNAL Boost::boost)
 jointload_library(report USES common plot stats model kinematics_input lowerlimb
                   EXTERNAL PkgConfig::NETTLE)
 jointload_library(studies USES common stats plot report model kinematics_input lowerlimb)

@@ -220,8 +220,8 @@ void surface_contact(const Constraint& c, const Kinematics<T>& k, const L& x, Pa
   on_b = patch_point<T>(c.surface_b, k, T(x[i + 3]), T(x[i + 4]));
 }
 
-// Resultant applied force and moment about G on every body: gravity, springs, known loads,
-// constraint forces lambda n (multipliers in the model's constraint order).
+// Resultant applied force and moment about G on every body: gravity, springs, ligaments, known
+// loads, constraint forces lambda n (multipliers in the model's constraint order).
 template <typename T, class L>
 void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& lambda, double t,
                    std::array<Vec3<T>, kMaxBodies>& force,
@@ -249,8 +249,22 @@ void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& l
     add_force(s.a, tension * e);
     add_force(s.b, -tension * e);
   }
+  for (const PointLigament& s : model.ligaments()) {
+    const Vec3<T> pa = point_position(model, k, s.a), pb = point_position(model, k, s.b);
+    const Vec3<T> d = pb - pa;
+    const T length = d.norm();
+    const Vec3<T> e = d / length;
+    const T rate = e.dot(point_velocity(model, k, s.b) - point_velocity(model, k, s.a));
+    const T tension = forces::ligament_tension(s.law, length, rate).tension;
+    add_force(s.a, tension * e);
+    add_force(s.b, -tension * e);
+  }
   for (const KnownLoad& l : model.known_loads()) {
-    const Vec3<T> value = l.value(t).template cast<T>();
+    Vec3<T> value = l.value(t).template cast<T>();
+    if (l.in_body_axes) {
+      const BodyId on = l.is_torque ? l.body : model.point(l.point).body;
+      if (on != kGround) value = k[on.index].rotation * value;
+    }
     if (l.is_torque) {
       if (l.body != kGround) moment[l.body.index] += value;
     } else {
@@ -258,6 +272,7 @@ void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& l
     }
   }
   for (const Constraint& c : model.constraints()) {
+    if (c.released) continue;  // no force; its unknown is the gap
     const T magnitude = T(lambda[c.first_algebraic]);
     if (c.kind == ConstraintKind::SurfaceContact) {
       PatchPoint<T> a, b;
@@ -312,7 +327,8 @@ void kane_residual(const ForwardModel& model, const V& q, const V& qd, const V& 
     if (c.kind == ConstraintKind::SurfaceContact) {
       PatchPoint<T> a, b;
       surface_contact(c, k, lambda, a, b);
-      const Vec3<T> gap = a.point - b.point;
+      Vec3<T> gap = a.point - b.point;
+      if (c.released) gap += T(lambda[c.first_algebraic]) * a.normal;  // B = A + g n_A
       for (int i = 0; i < 3; ++i) r[row + i] = gap[i];
       r[row + 3] = a.normal.dot(b.tangent_u);
       r[row + 4] = a.normal.dot(b.tangent_v);

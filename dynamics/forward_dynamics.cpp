@@ -216,6 +216,10 @@ Energy energy(const ForwardModel& model, const Vector& q, const Vector& qd) {
     const double length = (point_position(model, k, s.b) - point_position(model, k, s.a)).norm();
     e.elastic += forces::spring_elastic_energy(s.law, length);
   }
+  for (const PointLigament& s : model.ligaments()) {
+    const double length = (point_position(model, k, s.b) - point_position(model, k, s.a)).norm();
+    e.elastic += forces::ligament_elastic_energy(s.law, length);
+  }
   for (const CoordinateSpring& s : model.coordinate_springs())
     e.elastic += 0.5 * s.stiffness * (q[s.coordinate] - s.rest) * (q[s.coordinate] - s.rest);
   return e;

@@ -37,7 +37,7 @@ void consistent_start(const ForwardModel& model, const Eigen::VectorXd& q,
 struct Energy {
   double kinetic = 0.0;  // sum m v^2/2 + w.I w/2 [J]
   double gravity = 0.0;  // -sum m g.p_G [J]
-  double elastic = 0.0;  // point springs and coordinate springs [J]
+  double elastic = 0.0;  // point springs, ligaments and coordinate springs [J]
   double total() const { return kinetic + gravity + elastic; }
 };
 Energy energy(const ForwardModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);

@@ -22,7 +22,7 @@ int algebraic_count(ConstraintKind kind) { return kind == ConstraintKind::Surfac
 
 bool ForwardModel::is_multiplier(int algebraic) const {
   for (const Constraint& c : constraints_)
-    if (algebraic == c.first_algebraic) return true;
+    if (algebraic == c.first_algebraic) return !c.released;  // released: the gap, a length
   return false;
 }
 
@@ -82,6 +82,15 @@ void ForwardModel::add_spring(PointSpring spring) {
   springs_.push_back(std::move(spring));
 }
 
+void ForwardModel::add_ligament(PointLigament ligament) {
+  check_point(ligament.a, "ligament '" + ligament.name + "'");
+  check_point(ligament.b, "ligament '" + ligament.name + "'");
+  if (!(ligament.law.reference_length_m > 0.0))
+    throw std::invalid_argument("dynamics: ligament '" + ligament.name +
+                                "': reference length must be positive");
+  ligaments_.push_back(std::move(ligament));
+}
+
 void ForwardModel::add_coordinate_spring(CoordinateSpring spring) {
   if (spring.coordinate < 0 || spring.coordinate >= coordinate_count_)
     throw std::invalid_argument("dynamics: coordinate spring '" + spring.name +
@@ -93,6 +102,14 @@ void ForwardModel::add_known_load(KnownLoad load) {
   if (!load.value) throw std::invalid_argument("dynamics: load '" + load.name + "': no value");
   if (!load.is_torque) check_point(load.point, "load '" + load.name + "'");
   known_loads_.push_back(std::move(load));
+}
+
+void ForwardModel::set_released(int constraint, bool released) {
+  Constraint& c = constraints_.at(static_cast<std::size_t>(constraint));
+  if (c.kind != ConstraintKind::SurfaceContact)
+    throw std::invalid_argument("dynamics: constraint '" + c.name +
+                                "': only a surface contact can be released");
+  c.released = released;
 }
 
 int ForwardModel::add_constraint(Constraint constraint) {

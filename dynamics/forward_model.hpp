@@ -21,7 +21,8 @@
 //   M_rs = sum_B m v_r(G).v_s(G) + w_r(B).I w_s(B),
 //   f_r  = sum_B v_r(G).(F_B - m a_G,bias) + w_r(B).(T_B - I alpha_bias - w x I w),
 // "bias" = the acceleration with qdd = 0; F_B, T_B the applied loads (gravity at G, springs,
-// known forces and torques, coordinate spring-dampers); G the constraint directions below.
+// ligament bundles, known forces and torques in N or body axes, coordinate spring-dampers); G the
+// constraint directions below.
 //
 // Holonomic constraints (rows of Phi(q) = 0), each with a multiplier lambda that is the magnitude
 // of a workless constraint force lambda n at the constrained point (positive along n, on the
@@ -47,6 +48,7 @@
 #include <vector>
 
 #include "forces/contact_geometry.hpp"
+#include "forces/ligament_law.hpp"
 #include "forces/spring.hpp"
 #include "kane/dimensions.hpp"
 #include "kane/model.hpp"
@@ -99,6 +101,14 @@ struct PointSpring {
   forces::LinearSpring law;
 };
 
+// A straight ligament bundle between two points with a forces::LigamentLaw (tension only,
+// pulls them together; e.g. Engin's k (L - l)^2 or Outten's k eps^2).
+struct PointLigament {
+  std::string name;
+  PointId a, b;
+  forces::LigamentLaw law;
+};
+
 // Q_r = -k (q_r - q0) - c qdot_r on one coordinate (a torsional or axial spring-damper).
 struct CoordinateSpring {
   std::string name;
@@ -106,10 +116,13 @@ struct CoordinateSpring {
   double stiffness = 0.0, rest = 0.0, damping = 0.0;
 };
 
-// A known force (at a point) or torque (on a body) given as a function of time, N components.
+// A known force (at a point) or torque (on a body) given as a function of time, N components,
+// or, with `in_body_axes`, in the axes of the body it acts on (a follower load that turns with
+// the body: the force's or torque's body components are the function of time).
 struct KnownLoad {
   std::string name;
   bool is_torque = false;
+  bool in_body_axes = false;
   PointId point;  // force
   BodyId body;    // torque
   std::function<Vector3(double)> value;
@@ -137,7 +150,13 @@ struct Constraint {
   Vector3 normal = Vector3::UnitY();  // plane normal (unit), ground
   double radius = 0.0;                // sphere
   HeightPatch surface_a, surface_b;   // SurfaceContact (point unused)
-  int first_algebraic = 0;            // set by add_constraint
+  // SurfaceContact only: released (a unilateral contact that has lifted off) carries no force,
+  // and its multiplier unknown is instead the gap g along A's outward normal between the points
+  // with colinear normals: rows S_B(u_b, v_b) = S_A(u_a, v_a) + g n_A and the same two normal
+  // rows, so the contact-to-be is tracked and re-contact is g = 0. Set it on a copy of the model
+  // (ForwardModel::set_released) between steps.
+  bool released = false;
+  int first_algebraic = 0;  // set by add_constraint
 };
 int algebraic_count(ConstraintKind kind);
 
@@ -150,21 +169,26 @@ class ForwardModel {
   int add_joint(Joint joint);
   void set_gravity(const Vector3& gravity) { gravity_ = gravity; }
   void add_spring(PointSpring spring);
+  void add_ligament(PointLigament ligament);
   void add_coordinate_spring(CoordinateSpring spring);
   void add_known_load(KnownLoad load);
   int add_constraint(Constraint constraint);  // returns its first algebraic index (lambda)
+  // Releases (true) or closes (false) a SurfaceContact (Constraint::released).
+  void set_released(int constraint, bool released);
 
   int body_count() const { return static_cast<int>(bodies_.size()); }
   int coordinate_count() const { return coordinate_count_; }
   int constraint_count() const { return static_cast<int>(constraints_.size()); }
   int algebraic_count() const { return algebraic_count_; }  // multipliers + contact coordinates
-  bool is_multiplier(int algebraic) const;                  // lambda (else a patch coordinate)
+  // lambda (else a patch coordinate, or the gap of a released contact)
+  bool is_multiplier(int algebraic) const;
   const ForwardBody& body(BodyId id) const { return bodies_.at(id.index); }
   const ForwardPoint& point(PointId id) const { return points_.at(id.index); }
   const std::vector<ForwardBody>& bodies() const { return bodies_; }
   const std::vector<ForwardPoint>& points() const { return points_; }
   const std::vector<Joint>& joints() const { return joints_; }
   const std::vector<PointSpring>& springs() const { return springs_; }
+  const std::vector<PointLigament>& ligaments() const { return ligaments_; }
   const std::vector<CoordinateSpring>& coordinate_springs() const { return coordinate_springs_; }
   const std::vector<KnownLoad>& known_loads() const { return known_loads_; }
   const std::vector<Constraint>& constraints() const { return constraints_; }
@@ -179,6 +203,7 @@ class ForwardModel {
   std::vector<ForwardPoint> points_;
   std::vector<Joint> joints_;
   std::vector<PointSpring> springs_;
+  std::vector<PointLigament> ligaments_;
   std::vector<CoordinateSpring> coordinate_springs_;
   std::vector<KnownLoad> known_loads_;
   std::vector<Constraint> constraints_;
