@@ -272,22 +272,31 @@ Knee3dRun run_forward3d(const Knee3dCase& knee_case) {
     bool event = false;
     int which = -1;
     if (knee_case.unilateral_contact && lowest(next, which) < 0.0) {
-      // Illinois on the step length for the earliest zero of the lowest unilateral value.
-      double a = 0.0, fa = lowest(state, which), b = h, fb = lowest(next, which);
+      // The contact whose force (closed) or gap (released) goes below 0 first: Illinois on the
+      // step length for the zero of its value; at 0 already at the step's start (a contact
+      // that would pull from rest), the event is at the start.
+      const int c = which;
+      const auto value = [&](const State& s) { return s.lambda[5 * c]; };
+      double a = 0.0, fa = value(state), b = h, fb = value(next);
       int side = 0;
       bool located = false;
-      for (int iteration = 0; iteration < 60; ++iteration) {
-        const double m = fa <= 0.0 ? a : (a * fb - b * fa) / (fb - fa);
+      if (!(fa > 1e-12 * (1.0 + std::abs(fb)))) {
+        next = state;
+        located = true;
+      }
+      for (int iteration = 0; iteration < 80 && !located; ++iteration) {
+        const double m = (a * fb - b * fa) / (fb - fa);
+        if (!(m > a && m < b)) break;
         State trial = state;
-        const auto r = numerics::newmark_step(system, newton, trial, m - 0.0, nullptr);
-        if (m <= 0.0 || !r.ok()) break;
+        const auto r = numerics::newmark_step(system, newton, trial, m, nullptr);
+        if (!r.ok()) break;
         trial.t = state.t + m;
-        const double fm = lowest(trial, which);
+        const double fm = value(trial);
         report.iterations += r.iterations;
         next = trial;
-        if (std::abs(fm) < 1e-10 || b - a < 1e-12 * dt) {
-          located = true;
-          break;
+        if (std::abs(fm) < 1e-9 || b - a < 1e-12 * dt) {
+          located = fm <= 1e-9 || b - a < 1e-12 * dt;
+          if (located) break;
         }
         if (fm < 0.0) {
           b = m;
@@ -303,11 +312,11 @@ Knee3dRun run_forward3d(const Knee3dCase& knee_case) {
       }
       if (!located) {
         summary.stop = ForwardStop::SolverFailure;
-        run.message =
-            "forward3d: could not locate a lift-off or re-contact after " + state_text(state);
+        run.message = "forward3d: could not locate the " + std::string(kCondyleNames[c]) +
+                      " contact's lift-off or re-contact after " + state_text(state);
         break;
       }
-      lowest(next, which);
+      which = c;
       event = true;
     }
     const double flexion_step = anatomical_angles(model, next.q).flexion_deg -
@@ -359,9 +368,16 @@ Knee3dRun run_forward3d(const Knee3dCase& knee_case) {
         e.kind = "impact";
         const Partials p = partials(engine, state.q);
         const Eigen::MatrixXd mass = dynamics::mass_matrix(engine, Eigen::VectorXd(state.q));
+        // The impulse keeps the normal velocity of every closed contact at 0 and stops the
+        // closing one; a released contact touching at the same instant (gap under 1 nm,
+        // approaching: e.g. the mirror-symmetric planar limit) closes with it.
         std::vector<int> rows = {c};
         const int other = 1 - c;
-        if (!released[other]) rows.push_back(other);
+        bool other_closes = false;
+        if (released[other] && std::abs(state.lambda[5 * other]) < 1e-9 &&
+            contact_row(engine, p, state.q, state.lambda, other).dot(state.qd) < 0.0)
+          other_closes = true;
+        if (!released[other] || other_closes) rows.push_back(other);
         Eigen::MatrixXd g(rows.size(), kN);
         for (std::size_t i = 0; i < rows.size(); ++i)
           g.row(i) = contact_row(engine, p, state.q, state.lambda, rows[i]).transpose();
@@ -377,17 +393,27 @@ Knee3dRun run_forward3d(const Knee3dCase& knee_case) {
         ++summary.impacts;
         released[c] = false;
         engine.set_released(c, false);
+        if (other_closes) {
+          released[other] = false;
+          engine.set_released(other, false);
+        }
         state.qd = qd_after;
         Eigen::VectorXd q = state.q, qd = state.qd, qdd(kN), x = state.lambda;
         x[5 * c] = 0.0;
+        if (other_closes) x[5 * other] = 0.0;
         dynamics::consistent_start(engine, q, qd, state.t, qdd, x);
         state.qdd = qdd;
         state.lambda = x;
-        if (x[5 * c] < 0.0) {  // the closed contact would pull: it flies on from gap 0
-          released[c] = true;
-          engine.set_released(c, true);
-          x = state.lambda;
-          x[5 * c] = 0.0;
+        // A closed contact that would pull flies on from gap 0 (and the rest is solved again).
+        bool changed = false;
+        for (const int k : rows)
+          if (!released[k] && x[5 * k] < 0.0) {
+            released[k] = true;
+            engine.set_released(k, true);
+            x[5 * k] = 0.0;
+            changed = true;
+          }
+        if (changed) {
           dynamics::consistent_start(engine, q, qd, state.t, qdd, x);
           state.qdd = qdd;
           state.lambda = x;
@@ -398,7 +424,7 @@ Knee3dRun run_forward3d(const Knee3dCase& knee_case) {
       run.events.push_back(e);
       refresh();
     }
-    if (advanced || event) record(state, report.iterations);
+    if (advanced) record(state, report.iterations);
   }
   summary.work_J = work;
   summary.mean_iterations =

@@ -279,3 +279,75 @@ TEST(ForwardKnee3dEngin, HalvingTheStepIsSecondOrder) {
 
 }  // namespace
 }  // namespace jointload::lowerlimb
+
+namespace jointload::lowerlimb {
+namespace {
+
+// Unilateral contact in the planar limit against the 2-D model's separating contact (plastic
+// impact, lowerlimb/forward_impact.hpp): on the default pulse both mirrored condyles lift off
+// where the 2-D contact does, the tibia flies, and both re-contact with the same plastic impact
+// (same time and energy lost); the turning point follows.
+TEST(ForwardKnee3dUnilateral, PlanarLimitSeparatesAndRecontactsAsTheTwoDModel) {
+  ForwardCase two_d = two_d_case();
+  two_d.unilateral_contact = true;
+  two_d.separation = true;
+  // Generalized-alpha (as the 2-D README advises with separation): the trapezoidal rule's
+  // undamped multiplier mode is excited by the shortened event steps.
+  two_d.newton = numerics::generalized_alpha(0.8, two_d.newton);
+  const ForwardRun planar = run_forward(two_d);
+  ASSERT_TRUE(planar.ok()) << planar.message;
+  ASSERT_GE(planar.impacts.size(), 1u);
+  Knee3dCase c = planar_limit(two_d);
+  c.unilateral_contact = true;
+  const Knee3dRun spatial = run_forward3d(c);
+  ASSERT_TRUE(spatial.ok()) << spatial.message;
+  for (const Knee3dEvent& e : spatial.events)
+    std::printf("3-D event: %s %s at %.6f s, approach %.4g m/s, lost %.4g J\n", e.condyle.c_str(),
+                e.kind.c_str(), e.t_s, e.approach_m_per_s, e.energy_lost_J);
+  for (const ImpactRecord& i : planar.impacts)
+    std::printf("2-D impact at %.6f s, approach %.4g m/s, lost %.4g J\n", i.t_s,
+                i.approach_speed_m_per_s, i.energy_lost_J);
+  std::printf("turning: 3-D %.5f s, 2-D %.5f s; lost 3-D %.4g J, 2-D %.4g J; drift %.3g %%\n",
+              spatial.summary.turning_time_s, planar.summary.turning_time_s,
+              spatial.summary.energy_lost_J, planar.summary.energy_lost_J,
+              spatial.summary.max_drift_pct);
+  EXPECT_EQ(spatial.summary.impacts > 0, true);
+  EXPECT_NEAR(spatial.summary.energy_lost_J, planar.summary.energy_lost_J,
+              1e-3 * planar.summary.energy_lost_J);
+  EXPECT_NEAR(spatial.summary.turning_time_s, planar.summary.turning_time_s, 2e-4);
+  // Energy: internal + lost - work at the end under 0.1 % of the work (the largest relative
+  // value, 1.2 %, is generalized-alpha's first step, as in the 2-D model: README).
+  const std::vector<double> balance = spatial.table.column("energy_balance_J"),
+                            work = spatial.table.column("work_J");
+  std::printf("final energy balance %.3g %% of the work\n", 100.0 * balance.back() / work.back());
+  EXPECT_LT(std::abs(balance.back()), 1e-3 * work.back());
+}
+
+// The bundled lift-off case (data/forward3d/lift_off_case.yaml): a varus torque pulse on Engin's
+// 3-D knee lifts the lateral condyle off; the medial condyle carries the load alone, the lateral
+// gap stays open (>= 0) and the energy balance holds.
+TEST(ForwardKnee3dUnilateral, VarusTorqueLiftsTheLateralCondyleOff) {
+  const Knee3dCase c =
+      read_forward3d_case(std::string(JOINTLOAD_SOURCE_DIR) + "/data/forward3d/lift_off_case.yaml");
+  ASSERT_TRUE(c.unilateral_contact);
+  const Knee3dRun r = run_forward3d(c);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_GE(r.events.size(), 1u);
+  EXPECT_EQ(r.events.front().condyle, "lateral");
+  EXPECT_EQ(r.events.front().kind, "lift_off");
+  EXPECT_EQ(r.summary.peak_contact_N[kLateral], 0.0);
+  EXPECT_GT(r.summary.peak_contact_N[kMedial], 5.0);
+  EXPECT_GE(r.summary.min_contact_N[kMedial], 0.0);
+  for (const double gap : r.table.column("lateral_gap_m")) EXPECT_GE(gap, 0.0);
+  const std::vector<double> balance = r.table.column("energy_balance_J"),
+                            work = r.table.column("work_J");
+  EXPECT_LT(std::abs(balance.back()), 1e-3 * work.back());
+  std::printf(
+      "lift-off case: lateral lifts off at %.4f s, max gap %.3g mm, peak medial %.1f N, "
+      "final balance %.3g %% of the work\n",
+      r.events.front().t_s, 1e3 * r.summary.max_gap_m, r.summary.peak_contact_N[kMedial],
+      100.0 * balance.back() / work.back());
+}
+
+}  // namespace
+}  // namespace jointload::lowerlimb
