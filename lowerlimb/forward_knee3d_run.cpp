@@ -150,7 +150,7 @@ Knee3dRun run_forward3d(const Knee3dCase& knee_case) {
   const dynamics::Energy energy0 = dynamics::energy(engine, state.q, Eigen::VectorXd(state.qd));
   const double internal0 = energy0.kinetic + energy0.elastic;
   double work = 0.0, lost = 0.0;
-  long total_iterations = 0;
+  long total_iterations = 0, total_jacobians = 0;
 
   const auto record = [&](const State& s, int iterations) {
     const Knee3dAngles a = anatomical_angles(model, s.q);
@@ -339,6 +339,7 @@ Knee3dRun run_forward3d(const Knee3dCase& knee_case) {
     work += 0.5 * (force_before + force_after).dot(next.q - state.q);
     force_before = force_after;
     total_iterations += report.iterations;
+    total_jacobians += report.jacobians;
     const bool advanced = next.t > state.t;
     if (advanced) {
       ++summary.steps;
@@ -429,6 +430,8 @@ Knee3dRun run_forward3d(const Knee3dCase& knee_case) {
   summary.work_J = work;
   summary.mean_iterations =
       summary.steps > 0 ? static_cast<double>(total_iterations) / summary.steps : 0.0;
+  summary.mean_jacobians =
+      summary.steps > 0 ? static_cast<double>(total_jacobians) / summary.steps : 0.0;
   return run;
 }
 

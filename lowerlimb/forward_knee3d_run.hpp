@@ -53,7 +53,8 @@ struct Knee3dSummary {
   double work_J = 0.0;
   double max_drift_pct = 0.0;
   double max_constraint_residual_m = 0.0;
-  double mean_iterations = 0.0;
+  double mean_iterations = 0.0;  // Newton corrections per step (fresh or reused matrix)
+  double mean_jacobians = 0.0;   // fresh Jacobians (Jet evaluations and factorisations) per step
   int steps = 0;
   int halved_steps = 0;
   int lift_offs = 0, impacts = 0;
