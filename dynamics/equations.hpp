@@ -132,6 +132,62 @@ void body_kinematics(const ForwardModel& model, const Q& q, const QD& qd, const 
   }
 }
 
+// The partial velocities v_r(G), w_r(B) (N components) are the velocities of the motion
+// qd = e_r (see kane_residual). JointRates holds, per joint, what they are built from at one q:
+// the joint frame's orientation r_nj, the arm r_od from the parent's mass centre to the joint point
+// and c from the child's mass centre to it (N components), and, per joint coordinate, the
+// relative angular velocity and joint-point velocity of a unit rate (N components).
+template <typename T>
+struct JointRates {
+  Vec3<T> arm_parent = Vec3<T>::Zero(), arm_child = Vec3<T>::Zero();
+  std::array<Vec3<T>, 6> angular, linear;
+  int first = 0, count = 0;
+};
+
+template <typename T, class Q>
+void joint_rates(const ForwardModel& model, const Q& q, const Kinematics<T>& k,
+                 std::array<JointRates<T>, kMaxBodies>& out) {
+  int index = 0;
+  for (const Joint& joint : model.joints()) {
+    JointRates<T>& j = out[index++];
+    const Mat3<T> r_p =
+        joint.parent == kGround ? Mat3<T>::Identity() : k[joint.parent.index].rotation;
+    const Mat3<T> r_nj = r_p * joint.parent_orientation.cast<T>();
+    const int i = joint.first_coordinate;
+    j.first = i;
+    j.count = dynamics::coordinate_count(joint.kind);
+    Vec3<T> d = Vec3<T>::Zero();
+    for (int c = 0; c < j.count; ++c) j.angular[c] = j.linear[c] = Vec3<T>::Zero();
+    switch (joint.kind) {
+      case JointKind::Revolute:
+        j.angular[0] = r_nj * joint.axis.cast<T>();
+        break;
+      case JointKind::Prismatic:
+        d = joint.axis.cast<T>() * q[i];
+        j.linear[0] = r_nj * joint.axis.cast<T>();
+        break;
+      case JointKind::Free:
+        for (int c = 0; c < 3; ++c) {
+          d[c] = q[i + c];
+          j.linear[c] = r_nj.col(c);
+        }
+        [[fallthrough]];
+      case JointKind::Spherical: {
+        const int a = joint.kind == JointKind::Free ? 3 : 0;
+        const kane::detail::RotationFactors f = kane::detail::rotation_factors(joint.sequence);
+        const Mat3<T> m0 = kane::axis_rotation(f.axis[0], T(q[i + a + f.angle_index[0]]));
+        const Mat3<T> m01 = m0 * kane::axis_rotation(f.axis[1], T(q[i + a + f.angle_index[1]]));
+        j.angular[a + f.angle_index[0]] = r_nj.col(f.axis[0]);
+        j.angular[a + f.angle_index[1]] = r_nj * m0.col(f.axis[1]);
+        j.angular[a + f.angle_index[2]] = r_nj * m01.col(f.axis[2]);
+        break;
+      }
+    }
+    j.arm_parent = r_p * joint.parent_offset.cast<T>() + r_nj * d;
+    j.arm_child = k[joint.child.index].rotation * joint.child_offset.cast<T>();
+  }
+}
+
 // Position (N) of a model point.
 template <typename T>
 Vec3<T> point_position(const ForwardModel& model, const Kinematics<T>& k, PointId id) {
@@ -307,17 +363,32 @@ void kane_residual(const ForwardModel& model, const V& q, const V& qd, const V& 
     moment[b] -= inertia * k[b].angular_acceleration + w.cross(inertia * w);
   }
   // Partial velocities: the motion qd = e_r at rest (value part of a Jet is what matters; the
-  // derivative of the partial velocity with respect to q comes along when T is a Jet).
-  Eigen::Matrix<T, Eigen::Dynamic, 1, 0, kMaxCoordinates, 1> unit(n), zero(n);
-  zero.setZero();
-  Kinematics<T> partial;
+  // derivative of the partial velocity with respect to q comes along when T is a Jet), by the
+  // velocity recursion of body_kinematics with the joints' unit-rate velocities (joint_rates),
+  // the orientations of this q computed once.
+  std::array<JointRates<T>, kMaxBodies> rates;
+  joint_rates<T>(model, q, k, rates);
+  std::array<Vec3<T>, kMaxBodies> v, w;
   for (int s = 0; s < n; ++s) {
-    unit.setZero();
-    unit[s] = T(1);
-    body_kinematics<T>(model, q, unit, zero, partial);
+    int index = 0;
+    for (const Joint& joint : model.joints()) {
+      const JointRates<T>& j = rates[index++];
+      Vec3<T> v_p = Vec3<T>::Zero(), w_p = Vec3<T>::Zero();
+      if (joint.parent != kGround) {
+        v_p = v[joint.parent.index];
+        w_p = w[joint.parent.index];
+      }
+      Vec3<T> v_d = v_p + w_p.cross(j.arm_parent);
+      Vec3<T> w_b = w_p;
+      if (s >= j.first && s < j.first + j.count) {
+        v_d += j.linear[s - j.first];
+        w_b += j.angular[s - j.first];
+      }
+      w[joint.child.index] = w_b;
+      v[joint.child.index] = v_d - w_b.cross(j.arm_child);
+    }
     T sum(0);
-    for (int b = 0; b < nb; ++b)
-      sum += partial[b].velocity.dot(force[b]) + partial[b].angular_velocity.dot(moment[b]);
+    for (int b = 0; b < nb; ++b) sum += v[b].dot(force[b]) + w[b].dot(moment[b]);
     r[s] = -sum;
   }
   for (const CoordinateSpring& s : model.coordinate_springs())
