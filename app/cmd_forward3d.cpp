@@ -11,6 +11,7 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "app/figure_options.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
 #include "common/output_folder.hpp"
@@ -29,6 +30,7 @@ struct Forward3dOptions {
   std::string pulse, contact;
   bool plots = true;
   bool quiet = false;
+  FigureCommandOptions figure;
 };
 
 lowerlimb::Knee3dCase build_case(const Forward3dOptions& o) {
@@ -110,6 +112,7 @@ std::string summary_yaml(const lowerlimb::Knee3dCase& c, const lowerlimb::Knee3d
 void run(const Forward3dOptions& o) {
   using namespace lowerlimb;
   const Knee3dCase c = build_case(o);
+  const plot::FigureOptions figure_format = figure_options(o.figure);  // checked before the run
   OutputFolder folder(o.out_dir);
   folder.protect_input(c.source);
   const std::filesystem::path& out = folder.staging();
@@ -148,7 +151,7 @@ void run(const Forward3dOptions& o) {
                             : "") +
         ".");
   if (o.plots)
-    for (const auto& figure : report::write_forward3d_figures(result.table, out))
+    for (const auto& figure : report::write_forward3d_figures(result.table, out, figure_format))
       run_report.add_figure(figure);
   run_report.add_output(
       out / "forward3d.csv",
@@ -187,7 +190,9 @@ void setup(CLI::App& command) {
                   "would pull and re-contacts with a plastic impact)")
       ->check(CLI::IsMember({"bilateral", "unilateral"}));
   command.add_flag("--plots,!--no-plots", options->plots,
-                   "write the figures (PNG + SVG with their numbers as CSV; default on)");
+                   "write the figures (PNG + SVG unless --figure-formats, with their numbers as "
+                   "CSV; default on)");
+  add_figure_options(command, options->figure);
   command.add_flag("-q,--quiet", options->quiet, "print nothing but warnings and errors");
   command.callback([options] { run(*options); });
 }
