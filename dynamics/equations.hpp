@@ -11,8 +11,11 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <ceres/jet.h>
+
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "dynamics/forward_model.hpp"
 
@@ -220,8 +223,95 @@ void surface_contact(const Constraint& c, const Kinematics<T>& k, const L& x, Pa
   on_b = patch_point<T>(c.surface_b, k, T(x[i + 3]), T(x[i + 4]));
 }
 
-// Resultant applied force and moment about G on every body: gravity, springs, known loads,
-// constraint forces lambda n (multipliers in the model's constraint order).
+namespace detail {
+
+template <typename T>
+struct JetSize {
+  static constexpr int value = 0;  // double
+};
+template <int K>
+struct JetSize<ceres::Jet<double, K>> {
+  static constexpr int value = K;
+};
+
+// The force elements' loads added to `force`, `moment`: the values from the elements' own
+// evaluation, and (T a Jet) their derivatives chained from the element Jacobian and the Jet
+// derivatives of the body states (force_element.hpp: dp, dtheta, dv, dw per body).
+template <typename T>
+void add_element_loads(const ForwardModel& model, const Kinematics<T>& k, double t,
+                       std::array<Vec3<T>, kMaxBodies>& force,
+                       std::array<Vec3<T>, kMaxBodies>& moment) {
+  constexpr int K = JetSize<T>::value;
+  static_assert(std::is_same_v<T, double> || K > 0, "double or ceres::Jet<double, K> only");
+  for (const auto& element : model.force_elements()) {
+    const int nb = element->body_count();
+    std::array<ElementBodyState, kMaxElementBodies> states{};
+    for (int i = 0; i < nb; ++i) {
+      const BodyId body = element->bodies()[i];
+      if (body == kGround) continue;
+      const BodyKinematics<T>& b = k[body.index];
+      for (int r = 0; r < 3; ++r) {
+        states[i].pose.translation[r] = forces::value_of(b.position[r]);
+        states[i].twist.linear[r] = forces::value_of(b.velocity[r]);
+        states[i].twist.angular[r] = forces::value_of(b.angular_velocity[r]);
+        for (int c = 0; c < 3; ++c)
+          states[i].pose.rotation(r, c) = forces::value_of(b.rotation(r, c));
+      }
+    }
+    ElementLoads loads;
+    if constexpr (K == 0) {
+      element->evaluate(t, states, loads, nullptr);
+      for (int i = 0; i < nb; ++i) {
+        const BodyId body = element->bodies()[i];
+        if (body == kGround) continue;
+        force[body.index] += loads.force[i];
+        moment[body.index] += loads.moment[i];
+      }
+    } else {
+      ElementJacobian jacobian;
+      element->evaluate(t, states, loads, &jacobian);
+      Eigen::Matrix<double, Eigen::Dynamic, K, 0, kElementStateSize * kMaxElementBodies, K> d(
+          kElementStateSize * nb, K);
+      d.setZero();
+      for (int i = 0; i < nb; ++i) {
+        const BodyId body = element->bodies()[i];
+        if (body == kGround) continue;
+        const BodyKinematics<T>& b = k[body.index];
+        const int row = kElementStateSize * i;
+        const Mat3<double> r0 = states[i].pose.rotation;
+        for (int c = 0; c < K; ++c) {
+          Mat3<double> dr;
+          for (int x = 0; x < 3; ++x)
+            for (int y = 0; y < 3; ++y) dr(x, y) = b.rotation(x, y).v[c];
+          const Mat3<double> w = dr * r0.transpose();  // skew for a rotation's derivative
+          d(row + 3, c) = 0.5 * (w(2, 1) - w(1, 2));
+          d(row + 4, c) = 0.5 * (w(0, 2) - w(2, 0));
+          d(row + 5, c) = 0.5 * (w(1, 0) - w(0, 1));
+        }
+        for (int x = 0; x < 3; ++x) {
+          d.row(row + x) = b.position[x].v.transpose();
+          d.row(row + 6 + x) = b.velocity[x].v.transpose();
+          d.row(row + 9 + x) = b.angular_velocity[x].v.transpose();
+        }
+      }
+      const Eigen::Matrix<double, Eigen::Dynamic, K, 0, 6 * kMaxElementBodies, K> dl = jacobian * d;
+      for (int i = 0; i < nb; ++i) {
+        const BodyId body = element->bodies()[i];
+        if (body == kGround) continue;
+        for (int x = 0; x < 3; ++x) {
+          force[body.index][x] += T(loads.force[i][x], dl.row(6 * i + x).transpose());
+          moment[body.index][x] += T(loads.moment[i][x], dl.row(6 * i + 3 + x).transpose());
+        }
+      }
+    }
+  }
+}
+
+}  // namespace detail
+
+// Resultant applied force and moment about G on every body: gravity, springs, known loads, force
+// elements, constraint forces lambda n (multipliers in the model's constraint order; a drive's
+// multiplier is a generalized force, added by kane_residual).
 template <typename T, class L>
 void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& lambda, double t,
                    std::array<Vec3<T>, kMaxBodies>& force,
@@ -257,7 +347,9 @@ void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& l
       add_force(l.point, value);
     }
   }
+  detail::add_element_loads<T>(model, k, t, force, moment);
   for (const Constraint& c : model.constraints()) {
+    if (c.kind == ConstraintKind::CoordinateDrive) continue;  // a generalized force: kane_residual
     const T magnitude = T(lambda[c.first_algebraic]);
     if (c.kind == ConstraintKind::SurfaceContact) {
       PatchPoint<T> a, b;
@@ -316,6 +408,9 @@ void kane_residual(const ForwardModel& model, const V& q, const V& qd, const V& 
       for (int i = 0; i < 3; ++i) r[row + i] = gap[i];
       r[row + 3] = a.normal.dot(b.tangent_u);
       r[row + 4] = a.normal.dot(b.tangent_v);
+    } else if (c.kind == ConstraintKind::CoordinateDrive) {
+      r[row] = q[c.coordinate] - c.drive(t)[0];
+      r[c.coordinate] -= T(lambda[c.first_algebraic]);
     } else {
       Vec3<T> unused;
       r[row] = constraint_value(model, k, c, unused);

@@ -43,9 +43,12 @@ Vector constraint_values(const ForwardModel& model, const Vector& q) {
 }
 
 namespace {
-// Phidot = n . v_P along the constraint (plane and sphere alike), scalar T.
+// Phidot = n . v_P along the constraint (plane and sphere alike), scalar T; a drive's q_c rate
+// (its time part -sdot is left out: G and Gdot qd only).
 template <typename T, class V>
 T constraint_rate(const ForwardModel& model, const V& q, const V& qd, int c) {
+  if (model.constraints()[c].kind == ConstraintKind::CoordinateDrive)
+    return qd[model.constraints()[c].coordinate];
   Kinematics<T> k;
   V zero = qd;  // same type and size
   zero.setZero();
@@ -95,6 +98,9 @@ void accelerations(const ForwardModel& model, const Vector& q, const Vector& qd,
       qdj[i] = Jet(qd[i]);
     }
     for (int c = 0; c < m; ++c) b[n + c] = -constraint_rate<Jet>(model, qj, qdj, c).v[0];
+    for (int c = 0; c < m; ++c)  // a drive: qdd_c = sddot(t)
+      if (model.constraints()[c].kind == ConstraintKind::CoordinateDrive)
+        b[n + c] += model.constraints()[c].drive(t)[2];
   }
   const Vector x = a.fullPivLu().solve(b);
   qdd = x.head(n);
@@ -195,6 +201,8 @@ void consistent_start(const ForwardModel& model, const Vector& q, const Vector& 
   a.block(n, 0, m, n) = jz.leftCols(n);
   if (ns > 0) a.block(n, n + nl, m, ns) = jz.rightCols(ns);
   b.tail(m) = -bias;
+  for (const Constraint& c : model.constraints())  // a drive: qdd_c = sddot(t)
+    if (c.kind == ConstraintKind::CoordinateDrive) b[n + c.first_algebraic] += c.drive(t)[2];
   const Vector y = a.fullPivLu().solve(b);
   qdd = y.head(n);
   for (int i = 0, l = 0; i < m; ++i)
@@ -218,7 +226,54 @@ Energy energy(const ForwardModel& model, const Vector& q, const Vector& qd) {
   }
   for (const CoordinateSpring& s : model.coordinate_springs())
     e.elastic += 0.5 * s.stiffness * (q[s.coordinate] - s.rest) * (q[s.coordinate] - s.rest);
+  e.elastic += element_books(model, q, qd, 0.0).stored_energy_J;
   return e;
+}
+
+}  // namespace jointload::dynamics
+
+namespace jointload::dynamics {
+
+std::vector<ElementLoads> element_loads(const ForwardModel& model, const Eigen::VectorXd& q,
+                                        const Eigen::VectorXd& qd, double t) {
+  Kinematics<double> k;
+  body_kinematics<double>(model, q, qd, Vector(Vector::Zero(q.size())), k);
+  std::vector<ElementLoads> out;
+  out.reserve(model.force_elements().size());
+  for (const auto& element : model.force_elements()) {
+    std::array<ElementBodyState, kMaxElementBodies> states{};
+    for (int i = 0; i < element->body_count(); ++i) {
+      const BodyId body = element->bodies()[i];
+      if (body == kGround) continue;
+      states[i].pose.rotation = k[body.index].rotation;
+      states[i].pose.translation = k[body.index].position;
+      states[i].twist.angular = k[body.index].angular_velocity;
+      states[i].twist.linear = k[body.index].velocity;
+    }
+    ElementLoads loads;
+    element->evaluate(t, states, loads, nullptr);
+    out.push_back(loads);
+  }
+  return out;
+}
+
+ElementBooks element_books(const ForwardModel& model, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& qd, double t) {
+  ElementBooks books;
+  for (const ElementLoads& l : element_loads(model, q, qd, t)) {
+    books.stored_energy_J += l.stored_energy_J;
+    books.dissipated_power_W += l.dissipated_power_W;
+  }
+  return books;
+}
+
+double drive_power(const ForwardModel& model, const Eigen::VectorXd& qd,
+                   const Eigen::VectorXd& lambda) {
+  double p = 0.0;
+  for (const Constraint& c : model.constraints())
+    if (c.kind == ConstraintKind::CoordinateDrive)
+      p += lambda[c.first_algebraic] * qd[c.coordinate];
+  return p;
 }
 
 }  // namespace jointload::dynamics

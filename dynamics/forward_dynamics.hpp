@@ -1,6 +1,8 @@
 #pragma once
 // Double-valued views of a dynamics::ForwardModel's equations (dynamics/equations.hpp):
 // M(q), f(q, qd, t), G(q) = dPhi/dq, accelerations of the index-1 system, energies.
+#include <vector>
+
 #include <Eigen/Dense>
 
 #include "dynamics/forward_model.hpp"
@@ -34,10 +36,23 @@ void consistent_start(const ForwardModel& model, const Eigen::VectorXd& q,
                       const Eigen::VectorXd& qd, double t, Eigen::VectorXd& qdd,
                       Eigen::VectorXd& x);
 
+// Every force element's loads, energies and magnitude at (q, qd, t), in the model's element order.
+std::vector<ElementLoads> element_loads(const ForwardModel& model, const Eigen::VectorXd& q,
+                                        const Eigen::VectorXd& qd, double t);
+struct ElementBooks {
+  double stored_energy_J = 0.0;     // sum over the elements
+  double dissipated_power_W = 0.0;  // sum over the elements (>= 0 for passive elements)
+};
+ElementBooks element_books(const ForwardModel& model, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& qd, double t);
+// Power of the coordinate drives, sum lambda_c qdot_c [W] (the multipliers in algebraic order).
+double drive_power(const ForwardModel& model, const Eigen::VectorXd& qd,
+                   const Eigen::VectorXd& lambda);
+
 struct Energy {
   double kinetic = 0.0;  // sum m v^2/2 + w.I w/2 [J]
   double gravity = 0.0;  // -sum m g.p_G [J]
-  double elastic = 0.0;  // point springs and coordinate springs [J]
+  double elastic = 0.0;  // point springs, coordinate springs and force elements [J]
   double total() const { return kinetic + gravity + elastic; }
 };
 Energy energy(const ForwardModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);

@@ -106,12 +106,17 @@ int ForwardModel::add_constraint(Constraint constraint) {
     for (const HeightPatch* s : {&constraint.surface_a, &constraint.surface_b})
       if (s->sphere_cap && !(s->cap_radius > 0.0))
         throw std::invalid_argument("dynamics: " + what + ": cap radius must be positive");
+  } else if (constraint.kind == ConstraintKind::CoordinateDrive) {
+    if (constraint.coordinate < 0 || constraint.coordinate >= coordinate_count_)
+      throw std::invalid_argument("dynamics: " + what + ": unknown coordinate");
+    if (!constraint.drive) throw std::invalid_argument("dynamics: " + what + ": no drive");
   } else {
     check_point(constraint.point, what);
     if (point(constraint.point).body == kGround)
       throw std::invalid_argument("dynamics: " + what + ": the point must be on a moving body");
   }
-  if (constraint.kind == ConstraintKind::SurfaceContact) {
+  if (constraint.kind == ConstraintKind::SurfaceContact ||
+      constraint.kind == ConstraintKind::CoordinateDrive) {
   } else if (constraint.kind == ConstraintKind::PointOnPlane) {
     if (!(constraint.normal.norm() > 0.0))
       throw std::invalid_argument("dynamics: " + what + ": zero normal");
@@ -123,6 +128,18 @@ int ForwardModel::add_constraint(Constraint constraint) {
   algebraic_count_ += dynamics::algebraic_count(constraint.kind);
   constraints_.push_back(std::move(constraint));
   return constraints_.back().first_algebraic;
+}
+
+void ForwardModel::add_force_element(std::shared_ptr<const ForceElement> element) {
+  if (!element) throw std::invalid_argument("dynamics: null force element");
+  const std::string what = "force element '" + element->name() + "'";
+  if (element->body_count() < 1 || element->body_count() > kMaxElementBodies)
+    throw std::invalid_argument("dynamics: " + what + ": 1 to " +
+                                std::to_string(kMaxElementBodies) + " bodies");
+  for (BodyId b : element->bodies())
+    if (b != kGround && (b.index < 0 || b.index >= body_count()))
+      throw std::invalid_argument("dynamics: " + what + ": unknown body");
+  force_elements_.push_back(std::move(element));
 }
 
 void ForwardModel::check_complete() const {

@@ -37,14 +37,23 @@
 //     lambda n_A on B at the contact point (n_A: A's outward normal, so lambda > 0 presses the
 //     surfaces together), -lambda n_A on A. Its power lambda n_A . (v_B - v_A)(C) vanishes while
 //     the surfaces stay in contact, so it is workless; lambda is the contact force [N].
-// Algebraic unknowns, in constraint order: point constraints 1 (lambda), surface contacts 5
-// (lambda, u_a, v_a, u_b, v_b); residual rows likewise (Constraint::first_algebraic).
+//   CoordinateDrive: q_c - s(t) = 0, a prescribed (rheonomic) coordinate such as a test machine's
+//     ram: G's row is e_c and lambda is the generalized force the drive applies along q_c [N or
+//     N m], so the drive's power is lambda qdot_c. `drive` returns (s, sdot, sddot) at t.
+// Force elements (force_element.hpp): loads from body poses and velocities (ligaments, deformable
+// contact, springs), added to F_B, T_B; their stored energy counts in energy().elastic.
+// Algebraic unknowns, in constraint order: point constraints and drives 1 (lambda), surface
+// contacts 5 (lambda, u_a, v_a, u_b, v_b); residual rows likewise (Constraint::first_algebraic).
 // Frames and units as kane/model.hpp: SI, vectors in N components unless said.
 //
 // Model-building mistakes throw std::invalid_argument naming the declaration.
+#include <array>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "dynamics/force_element.hpp"
 
 #include "forces/contact_geometry.hpp"
 #include "forces/spring.hpp"
@@ -128,16 +137,18 @@ struct HeightPatch {
   double cap_radius = 0.0;
 };
 
-enum class ConstraintKind { PointOnPlane, PointOnSphere, SurfaceContact };
+enum class ConstraintKind { PointOnPlane, PointOnSphere, SurfaceContact, CoordinateDrive };
 struct Constraint {
   std::string name;
   ConstraintKind kind = ConstraintKind::PointOnPlane;
-  PointId point;                      // on a moving body
-  Vector3 centre = Vector3::Zero();   // plane point or sphere centre, ground
-  Vector3 normal = Vector3::UnitY();  // plane normal (unit), ground
-  double radius = 0.0;                // sphere
-  HeightPatch surface_a, surface_b;   // SurfaceContact (point unused)
-  int first_algebraic = 0;            // set by add_constraint
+  PointId point;                                       // on a moving body
+  Vector3 centre = Vector3::Zero();                    // plane point or sphere centre, ground
+  Vector3 normal = Vector3::UnitY();                   // plane normal (unit), ground
+  double radius = 0.0;                                 // sphere
+  HeightPatch surface_a, surface_b;                    // SurfaceContact (point unused)
+  int coordinate = 0;                                  // CoordinateDrive (point unused)
+  std::function<std::array<double, 3>(double)> drive;  // CoordinateDrive: (s, sdot, sddot)(t)
+  int first_algebraic = 0;                             // set by add_constraint
 };
 int algebraic_count(ConstraintKind kind);
 
@@ -153,6 +164,7 @@ class ForwardModel {
   void add_coordinate_spring(CoordinateSpring spring);
   void add_known_load(KnownLoad load);
   int add_constraint(Constraint constraint);  // returns its first algebraic index (lambda)
+  void add_force_element(std::shared_ptr<const ForceElement> element);
 
   int body_count() const { return static_cast<int>(bodies_.size()); }
   int coordinate_count() const { return coordinate_count_; }
@@ -168,6 +180,9 @@ class ForwardModel {
   const std::vector<CoordinateSpring>& coordinate_springs() const { return coordinate_springs_; }
   const std::vector<KnownLoad>& known_loads() const { return known_loads_; }
   const std::vector<Constraint>& constraints() const { return constraints_; }
+  const std::vector<std::shared_ptr<const ForceElement>>& force_elements() const {
+    return force_elements_;
+  }
   const Vector3& gravity() const { return gravity_; }
   // Throws std::invalid_argument unless every body has a joint.
   void check_complete() const;
@@ -182,6 +197,7 @@ class ForwardModel {
   std::vector<CoordinateSpring> coordinate_springs_;
   std::vector<KnownLoad> known_loads_;
   std::vector<Constraint> constraints_;
+  std::vector<std::shared_ptr<const ForceElement>> force_elements_;
   Vector3 gravity_ = Vector3::Zero();
   int coordinate_count_ = 0;
   int algebraic_count_ = 0;
