@@ -99,14 +99,15 @@ jointload_library(kinematics_input USES common numerics EXTERNAL Ceres::ceres ya
 jointload_library(model USES common kane forces numerics)
 jointload_library(dynamics USES common kane forces numerics EXTERNAL Eigen3::Eigen Ceres::ceres)
 jointload_library(lowerlimb USES common kane forces model kinematics_input numerics EXTERNAL Boost::boost)
+jointload_library(upperlimb USES common kane forces dynamics numerics)
 jointload_library(report USES common plot stats model kinematics_input lowerlimb
                   EXTERNAL PkgConfig::NETTLE)
 jointload_library(studies USES common stats plot report model kinematics_input lowerlimb)
-set(JOINTLOAD_LAYERS "${JOINTLOAD_LAYERS};app=common numerics stats plot report kane forces dynamics model kinematics_input lowerlimb studies")
+set(JOINTLOAD_LAYERS "${JOINTLOAD_LAYERS};app=common numerics stats plot report kane forces dynamics model kinematics_input lowerlimb upperlimb studies")
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(jointload ${app_sources})
-target_link_libraries(jointload PRIVATE jointload_studies CLI11::CLI11 jointload_warnings)
+target_link_libraries(jointload PRIVATE jointload_studies jointload_upperlimb CLI11::CLI11 jointload_warnings)
 set_target_properties(jointload PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(JOINTLOAD_BUILD_TESTS)
@@ -116,8 +117,8 @@ if(JOINTLOAD_BUILD_TESTS)
   # tests/<folder>/*.cpp -> test_<folder>, linked with jointload_<folder> only (and, through it,
   # what that library uses); tests/app drives the jointload binary and may read its outputs with
   # any library.
-  foreach(folder common numerics stats plot kane forces dynamics model kinematics_input lowerlimb report studies
-                 app)
+  foreach(folder common numerics stats plot kane forces dynamics model kinematics_input lowerlimb upperlimb
+                 report studies app)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
     if(test_sources)
       add_executable(test_${folder} ${test_sources})

@@ -20,7 +20,10 @@
 //
 // Points and surfaces are given in their body's frame: from G in body axes (as ForwardPoint).
 // Conventions as forces/: SI, tension pulls, a contact pushes.
+#include <cmath>
+#include <limits>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <variant>
 
@@ -52,11 +55,16 @@ struct BundleGeometry {
 };
 
 // The path of a bundle at given poses (for outputs and tests): length, and whether it wraps.
+// A path that cannot be built (an end inside the obstacle, no convergence) throws
+// std::runtime_error naming the bundle; inside the dynamics (throw_on_failure = false) its length
+// is NaN instead, so that a Newton iterate straying there is rejected and the step retried in
+// halves (numerics/newmark.hpp) rather than the run aborted.
 template <typename T>
 forces::WrapPath<T> bundle_path(const BundleGeometry& g, forces::EllipsoidWrapData& wrap_data,
                                 const forces::RigidPose<T>& origin_pose,
                                 const forces::RigidPose<T>& insertion_pose,
-                                const forces::RigidPose<T>& obstacle_pose, const std::string& what);
+                                const forces::RigidPose<T>& obstacle_pose, const std::string& what,
+                                bool throw_on_failure = true);
 
 template <int NB>
 class BundleElement : public JetForceElement<BundleElement<NB>, NB> {
@@ -111,8 +119,8 @@ template <typename T>
 forces::WrapPath<T> bundle_path(const BundleGeometry& g, forces::EllipsoidWrapData& wrap_data,
                                 const forces::RigidPose<T>& origin_pose,
                                 const forces::RigidPose<T>& insertion_pose,
-                                const forces::RigidPose<T>& obstacle_pose,
-                                const std::string& what) {
+                                const forces::RigidPose<T>& obstacle_pose, const std::string& what,
+                                bool throw_on_failure) {
   const forces::Vec3<T> p = origin_pose.to_world(g.origin);
   const forces::Vec3<T> q = insertion_pose.to_world(g.insertion);
   forces::WrapPath<T> path;
@@ -131,8 +139,12 @@ forces::WrapPath<T> bundle_path(const BundleGeometry& g, forces::EllipsoidWrapDa
     path.direction_origin = -d / path.length;
     path.direction_insertion = d / path.length;
   }
-  if (status != forces::WrapStatus::kOk)
-    throw std::runtime_error("bundle '" + what + "': " + forces::describe(status));
+  if (status != forces::WrapStatus::kOk) {
+    if (throw_on_failure)
+      throw std::runtime_error("bundle '" + what + "': " + forces::describe(status));
+    path.wraps = false;
+    path.length = T(std::numeric_limits<double>::quiet_NaN());
+  }
   return path;
 }
 
@@ -163,7 +175,15 @@ void BundleElement<NB>::loads(double, const std::array<forces::RigidPose<T>, NB>
                               std::array<forces::Vec3<T>, NB>& moment, ElementLoads* books) const {
   const int o = geometry_.obstacle_slot;
   const forces::WrapPath<T> path =
-      bundle_path(geometry_, wrap_data_, poses[0], poses[1], poses[o], this->name());
+      bundle_path(geometry_, wrap_data_, poses[0], poses[1], poses[o], this->name(), false);
+  if (!std::isfinite(forces::value_of(path.length))) {  // no path: reject this state (above)
+    for (int i = 0; i < NB; ++i) {
+      force[i].setConstant(T(std::numeric_limits<double>::quiet_NaN()));
+      moment[i] = force[i];
+    }
+    if (books) books->magnitude_N = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
   const forces::Vec3<T> vp = twists[0].point_velocity(poses[0], path.origin);
   const forces::Vec3<T> vq = twists[1].point_velocity(poses[1], path.insertion);
   const T rate = path.wraps ? forces::path_length_rate(path, poses[o], twists[o], vp, vq)

@@ -1,0 +1,96 @@
+// Rahman's elbow (upperlimb/): the bundled description reads and builds for every specimen, bad
+// input is named, and the tester protocol keeps the energy books.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "common/error.hpp"
+#include "dynamics/forward_dynamics.hpp"
+#include "upperlimb/elbow_description.hpp"
+#include "upperlimb/elbow_model.hpp"
+#include "upperlimb/elbow_run.hpp"
+
+namespace jointload::upperlimb {
+namespace {
+
+std::string bundled() {
+  return std::string(JOINTLOAD_SOURCE_DIR) + "/data/models/elbow_rahman2013.yaml";
+}
+
+TEST(ElbowDescription, BundledFileReadsWithTable33) {
+  const ElbowDescription d = read_elbow_description(bundled());
+  EXPECT_EQ(d.ligaments.size(), 14u);
+  EXPECT_EQ(d.springs.size(), 7u);
+  ASSERT_TRUE(d.ligaments[0].zero_load_length.has_value());
+  EXPECT_DOUBLE_EQ((*d.ligaments[0].zero_load_length)[1], 36.4e-3);
+  EXPECT_DOUBLE_EQ(d.ligaments[3].alpha_N_per_m, 24.1e3);
+  EXPECT_DOUBLE_EQ(d.triceps.stiffness_N_per_m, 200.0);
+  EXPECT_NEAR(d.specimens[1].initial_flexion, 91.0 * M_PI / 180.0, 1e-12);
+}
+
+TEST(ElbowDescription, UnknownKeyIsAnErrorNamingIt) {
+  std::ifstream in(bundled());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "toe_strain: 0.03", to = "toe_strian: 0.03";
+  text.replace(text.find(from), from.size(), to);
+  const auto path = std::filesystem::temp_directory_path() / "elbow_typo.yaml";
+  std::ofstream(path) << text;
+  try {
+    read_elbow_description(path.string());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("toe_strian"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(ElbowModel, PlacementGivesTheReferenceStrainAtTheStart) {
+  const ElbowDescription d = read_elbow_description(bundled());
+  for (int specimen : {1, 2, 3}) {
+    const ElbowModel m = build_elbow_model(d, specimen, {});
+    EXPECT_EQ(m.model.coordinate_count(), kElbowCoordinates);
+    EXPECT_EQ(m.model.algebraic_count(), kElbowAlgebraic);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kElbowCoordinates);
+    const auto loads = dynamics::element_loads(m.model, zero, zero, 0.0);
+    for (std::size_t i = 0; i < loads.size(); ++i) {
+      if (m.elements[i].role != ElementRole::kLigament) continue;
+      EXPECT_GT(loads[i].magnitude_N, 0.0) << m.elements[i].name;
+      const std::string& name = m.elements[i].name;
+      if (name.find("LUCL") != std::string::npos || name.rfind("AL", 0) == 0) continue;  // wrapped
+      // Straight bundles at rest: toe region at eps = 0.02, F = k eps^2 / (4 eps_l), k = alpha L0.
+      const double l0 = m.elements[i].zero_load_length_m;
+      double alpha = 0.0;
+      for (const LigamentData& l : d.ligaments)
+        if (l.name == name) alpha = l.alpha_N_per_m;
+      EXPECT_NEAR(loads[i].magnitude_N, alpha * l0 * 0.02 * 0.02 / (4.0 * 0.03), 1e-9) << name;
+    }
+  }
+  EXPECT_THROW(build_elbow_model(d, 4, {}), InputError);
+}
+
+TEST(ElbowRun, ProtocolKeepsTheEnergyBooks) {
+  const ElbowDescription d = read_elbow_description(bundled());
+  const ElbowModel m = build_elbow_model(d, 1, {});
+  const ElbowRun run = run_elbow_protocol(m);
+  ASSERT_FALSE(run.samples.empty());
+  double fmin = 1e9, fmax = -1e9, tmax = 0.0;
+  for (const auto& s : run.samples) {
+    fmin = std::min(fmin, s.ulna_angles[2]);
+    fmax = std::max(fmax, s.ulna_angles[2]);
+    tmax = std::max(tmax, s.element_N[run.triceps_element]);
+  }
+  std::printf(
+      "specimen 1: flexion %.2f..%.2f deg, triceps peak %.3f N, books worst %.3e J of %.3e J, %d "
+      "steps %d iterations\n",
+      fmin * 180 / M_PI, fmax * 180 / M_PI, tmax, run.worst_books_error_J, run.ram_throughput_J,
+      run.steps, run.newton_iterations);
+  EXPECT_LT(run.worst_books_error_J, 0.005 * run.ram_throughput_J);
+  EXPECT_GT(fmax - fmin, 5.0 * M_PI / 180.0);  // the rams flex the elbow
+}
+
+}  // namespace
+}  // namespace jointload::upperlimb
