@@ -285,8 +285,9 @@ ElbowModel build_elbow_model(const ElbowDescription& d, int specimen, const Elbo
     const double free_length = length - initial_tension / s.stiffness_N_per_m;
     if (!(free_length > 0.0))
       throw InputError(d.source + ": " + s.name + ": initial tension longer than the spring");
+    // Rahman: "a damping coefficient of 0.5 Ns/mm was included in each spring element".
     forces::LinearSpring law{s.stiffness_N_per_m, free_length, forces::SpringMode::kTensionOnly,
-                             0.0};
+                             d.ligament_damping_N_s_per_m};
     dynamics::BundleGeometry g;
     g.origin = engine_point(s.a_body, s.a);
     g.insertion = engine_point(s.b_body, s.b);

@@ -25,7 +25,8 @@
 // L0 (1 + reference_strain) at the initial posture; a bundle without L0 (annular) gets
 // L0 = (path length at the initial posture) / (1 + reference_strain). IOM and DRUJ springs are
 // tension-only with their free length the initial length; the triceps free length makes its
-// initial tension the described one.
+// initial tension the described one. Every spring element, ligament or linear, gets the ligament
+// damping (Rahman: "a damping coefficient of 0.5 Ns/mm was included in each spring element").
 #include <string>
 #include <vector>
 

@@ -59,7 +59,7 @@ tester:
 
 ligament_law:
   toe_strain: 0.03            # eps_l (Rahman eq. 3-1, 3-2); the linear variant uses 3e-11
-  damping_N_s_per_mm: 0.5
+  damping_N_s_per_mm: 0.5    # in every spring element: ligaments, IOM, DRUJ, triceps (Rahman 3.2)
   reference_strain: 0.02      # each bundle's strain at the initial flexion (placement rule above)
 
 contact:
