@@ -17,6 +17,7 @@
 #include "common/output_folder.hpp"
 #include "plot/figures.hpp"
 #include "report/report.hpp"
+#include "stats/statistics.hpp"
 #include "upperlimb/elbow_description.hpp"
 #include "upperlimb/elbow_model.hpp"
 #include "upperlimb/elbow_run.hpp"
@@ -34,7 +35,21 @@ struct ElbowOptions {
   bool linear_ligaments = false;
   bool plots = true;
   bool quiet = false;
+  bool variants = false;
 };
+
+const std::vector<std::string> kKinematicColumns = {"ulna_x_mm",
+                                                    "ulna_y_mm",
+                                                    "ulna_z_mm",
+                                                    "ulna_internal_external_deg",
+                                                    "ulna_adduction_abduction_deg",
+                                                    "ulna_flexion_deg",
+                                                    "radius_x_mm",
+                                                    "radius_y_mm",
+                                                    "radius_z_mm",
+                                                    "radius_internal_external_deg",
+                                                    "radius_adduction_abduction_deg",
+                                                    "radius_flexion_deg"};
 
 std::string column_name(const std::string& element) {
   std::string out;
@@ -181,11 +196,92 @@ std::vector<plot::WrittenFigure> write_figures(const upperlimb::ElbowModel& mode
   return written;
 }
 
+// --variants: Rahman's model variants (wrapping on/off, toe region on/off) for the three
+// specimens. Rahman ran a one-way ANOVA on the RMS errors of the variants against the experiment;
+// without the experimental traces the response here is each kinematic component's peak-to-peak
+// range over the cycle (12 components x 3 specimens per variant, pooled as Rahman pooled his RMS
+// errors), and the RMS difference of each variant from the full model is written as the effect
+// size.
+void run_variants(const ElbowOptions& o, const std::string& model_path,
+                  const upperlimb::ElbowDescription& description) {
+  OutputFolder folder(o.out_dir);
+  folder.protect_input(model_path);
+  const std::filesystem::path& out = folder.staging();
+  const std::vector<upperlimb::ElbowVariant> variants = {
+      {true, true}, {false, true}, {true, false}, {false, false}};
+  NumericTable table;
+  table.columns = {"variant", "specimen", "component", "range", "rms_difference_from_full"};
+  stats::Groups ranges(variants.size());
+  std::vector<double> worst_difference(variants.size(), 0.0);
+  for (int specimen = 1; specimen <= 3; ++specimen) {
+    std::vector<NumericTable> tables;
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      const upperlimb::ElbowModel model =
+          upperlimb::build_elbow_model(description, specimen, variants[v]);
+      tables.push_back(result_table(model, upperlimb::run_elbow_protocol(model)));
+      if (!o.quiet)
+        std::cerr << "elbow --variants: specimen " << specimen << ", " << variants[v].label()
+                  << " done\n";
+    }
+    for (std::size_t v = 0; v < variants.size(); ++v)
+      for (std::size_t c = 0; c < kKinematicColumns.size(); ++c) {
+        const std::vector<double> x = tables[v].column(kKinematicColumns[c]);
+        const std::vector<double> full = tables[0].column(kKinematicColumns[c]);
+        const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+        double sum = 0.0;
+        for (std::size_t i = 0; i < x.size(); ++i) sum += (x[i] - full[i]) * (x[i] - full[i]);
+        const double rms = std::sqrt(sum / static_cast<double>(x.size()));
+        ranges[v].push_back(*hi - *lo);
+        worst_difference[v] = std::max(worst_difference[v], rms);
+        table.add_row({static_cast<double>(v), static_cast<double>(specimen),
+                       static_cast<double>(c), *hi - *lo, rms});
+      }
+  }
+  require_finite(table, "elbow variants");
+  write_csv(out / "variants.csv", table);
+  const stats::FTest wrapping = stats::one_way_anova({ranges[0], ranges[1]});
+  const stats::FTest toe = stats::one_way_anova({ranges[0], ranges[2]});
+  const stats::FTest all = stats::one_way_anova(ranges);
+  report::RunReport rr("jointload elbow --variants: wrapping and toe region (Rahman 2013 ANOVA)");
+  rr.add_input(model_path, "elbow model description (reconstructed geometry)");
+  for (std::size_t v = 0; v < variants.size(); ++v)
+    rr.add_parameter("variant " + std::to_string(v), variants[v].label());
+  rr.add_key_number("ANOVA wrapping on vs off: p", wrapping.p, "",
+                    "Rahman: p > 0.05 (not significant)");
+  rr.add_key_number("ANOVA toe region vs linear: p", toe.p, "", "Rahman: p > 0.05");
+  rr.add_key_number("ANOVA all four variants: p", all.p, "");
+  for (std::size_t v = 1; v < variants.size(); ++v)
+    rr.add_key_number("Largest RMS difference from the full model, " + variants[v].label(),
+                      worst_difference[v], "mm or deg");
+  rr.add_note(
+      "Response: the peak-to-peak range of each of the 12 kinematic components (ulna and radius "
+      "translations in mm and 1-2-3 rotations in deg) over the cycle, 3 specimens, pooled per "
+      "variant (Rahman pooled RMS errors against the experiment, whose traces are not available "
+      "here). variants.csv: variant (index above), specimen, component (index into: " +
+      [] {
+        std::string names;
+        for (const std::string& c : kKinematicColumns) names += (names.empty() ? "" : ", ") + c;
+        return names;
+      }() +
+      "), range, RMS difference from the full model over the cycle.");
+  rr.add_output(out / "variants.csv", "ranges and differences per variant, specimen, component");
+  rr.write(out);
+  folder.commit();
+  if (!o.quiet)
+    std::cout << "ANOVA p: wrapping " << format_significant(wrapping.p, 4) << ", toe region "
+              << format_significant(toe.p, 4) << ", all variants " << format_significant(all.p, 4)
+              << '\n';
+}
+
 void run(const ElbowOptions& o) {
   const std::string model_path = o.model_path.empty()
                                      ? (data_dir() / "models" / "elbow_rahman2013.yaml").string()
                                      : o.model_path;
   const upperlimb::ElbowDescription description = upperlimb::read_elbow_description(model_path);
+  if (o.variants) {
+    run_variants(o, model_path, description);
+    return;
+  }
   upperlimb::ElbowVariant variant;
   variant.wrapping = !o.no_wrapping;
   variant.toe_region = !o.linear_ligaments;
@@ -260,6 +356,9 @@ void setup(CLI::App& command) {
                    "no toe region: eps_l = 3e-11 (Rahman's linear-ligament variant)");
   command.add_flag("--plots,!--no-plots", options->plots,
                    "write the figures (PNG + SVG, numbers as CSV; default on)");
+  command.add_flag("--variants", options->variants,
+                   "run the four variants (wrapping on/off x toe region on/off) for all three "
+                   "specimens and the one-way ANOVA of Rahman 4 -> OUT/variants.csv, report.md");
   command.add_flag("-q,--quiet", options->quiet, "print nothing but errors");
   command.callback([options] { run(*options); });
 }
