@@ -161,6 +161,9 @@ if(JOINTLOAD_BUILD_BENCH)
     add_executable(bench_${stem} ${source})
     target_link_libraries(bench_${stem} PRIVATE jointload_lowerlimb jointload_forces
                           benchmark::benchmark jointload_warnings)
+    if(stem MATCHES "^elbow_")  # Rahman's elbow (upperlimb)
+      target_link_libraries(bench_${stem} PRIVATE jointload_upperlimb)
+    endif()
     if(stem MATCHES "^study_")  # benchmarks of whole studies
       target_link_libraries(bench_${stem} PRIVATE jointload_studies)
     endif()

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -213,20 +214,28 @@ void run_variants(const ElbowOptions& o, const std::string& model_path,
   table.columns = {"variant", "specimen", "component", "range", "rms_difference_from_full"};
   stats::Groups ranges(variants.size());
   std::vector<double> worst_difference(variants.size(), 0.0);
+  std::vector<std::string> failures;
   for (int specimen = 1; specimen <= 3; ++specimen) {
-    std::vector<NumericTable> tables;
+    std::vector<std::optional<NumericTable>> tables;
     for (std::size_t v = 0; v < variants.size(); ++v) {
       const upperlimb::ElbowModel model =
           upperlimb::build_elbow_model(description, specimen, variants[v]);
-      tables.push_back(result_table(model, upperlimb::run_elbow_protocol(model)));
+      try {  // a run that does not converge is reported and left out, not hidden
+        tables.push_back(result_table(model, upperlimb::run_elbow_protocol(model)));
+      } catch (const NumericalError& e) {
+        tables.emplace_back();
+        failures.push_back(e.what());
+      }
       if (!o.quiet)
         std::cerr << "elbow --variants: specimen " << specimen << ", " << variants[v].label()
-                  << " done\n";
+                  << (tables.back() ? " done" : " FAILED") << "\n";
     }
-    for (std::size_t v = 0; v < variants.size(); ++v)
+    if (!tables[0]) continue;  // no full model to compare with
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      if (!tables[v]) continue;
       for (std::size_t c = 0; c < kKinematicColumns.size(); ++c) {
-        const std::vector<double> x = tables[v].column(kKinematicColumns[c]);
-        const std::vector<double> full = tables[0].column(kKinematicColumns[c]);
+        const std::vector<double> x = tables[v]->column(kKinematicColumns[c]);
+        const std::vector<double> full = tables[0]->column(kKinematicColumns[c]);
         const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
         double sum = 0.0;
         for (std::size_t i = 0; i < x.size(); ++i) sum += (x[i] - full[i]) * (x[i] - full[i]);
@@ -236,7 +245,11 @@ void run_variants(const ElbowOptions& o, const std::string& model_path,
         table.add_row({static_cast<double>(v), static_cast<double>(specimen),
                        static_cast<double>(c), *hi - *lo, rms});
       }
+    }
   }
+  for (const auto& group : ranges)
+    if (group.empty())
+      throw NumericalError("elbow --variants: a variant failed for every specimen");
   require_finite(table, "elbow variants");
   write_csv(out / "variants.csv", table);
   const stats::FTest wrapping = stats::one_way_anova({ranges[0], ranges[1]});
@@ -264,6 +277,8 @@ void run_variants(const ElbowOptions& o, const std::string& model_path,
         return names;
       }() +
       "), range, RMS difference from the full model over the cycle.");
+  for (const std::string& f : failures)
+    rr.add_note("Did not converge (left out of the ANOVA): " + f);
   rr.add_output(out / "variants.csv", "ranges and differences per variant, specimen, component");
   rr.write(out);
   folder.commit();
@@ -308,11 +323,11 @@ void run(const ElbowOptions& o) {
   rr.add_parameter("time_step_s", format_number(model.time_step_s));
   rr.add_parameter("period_s", format_number(model.period_s));
   rr.add_key_number("Initial flexion", flexion.front(), "deg",
-                    "Table 3.2: " + format_number(model.initial_flexion * kDeg) + " deg");
+                    "Table 3.2: " + format_significant(model.initial_flexion * kDeg, 4) + " deg");
   rr.add_key_number("Minimum flexion", *fmin, "deg",
-                    "Table 3.2: " + format_number(model.flexion_min * kDeg) + " deg");
+                    "Table 3.2: " + format_significant(model.flexion_min * kDeg, 4) + " deg");
   rr.add_key_number("Maximum flexion", *fmax, "deg",
-                    "Table 3.2: " + format_number(model.flexion_max * kDeg) + " deg");
+                    "Table 3.2: " + format_significant(model.flexion_max * kDeg, 4) + " deg");
   rr.add_key_number("Peak triceps force", triceps_peak, "N",
                     "Rahman Fig. 4.13: about 33 N (specimen 1)");
   rr.add_key_number("Work of the rams over the cycle", work, "J");

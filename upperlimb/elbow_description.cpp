@@ -101,6 +101,7 @@ ElbowDescription read_elbow_description(const std::string& path) {
   d.ligament_reference_strain = ligament_law.non_negative("reference_strain");
   d.toe_strain = ligament_law.non_negative("toe_strain");
   d.ligament_damping_N_s_per_m = ligament_law.non_negative("damping_N_s_per_mm") * 1e3;
+  d.damping_ramp_strain = ligament_law.non_negative("damping_ramp_strain");
 
   const YamlNode contact = root.child("contact");
   d.cartilage_thickness = contact.non_negative("cartilage_thickness_mm") * kMm;

@@ -100,6 +100,7 @@ struct ElbowDescription {
   double ligament_reference_strain = 0.0;  // strain of each bundle at the initial posture
   double toe_strain = 0.03;
   double ligament_damping_N_s_per_m = 0.0;
+  double damping_ramp_strain = 0.0;  // damping brought in over strain 0..this once taut
   double cartilage_thickness = 0.0;  // on each side
   ContactLawData cartilage_law, bone_law;
   std::vector<Articulation> articulations;

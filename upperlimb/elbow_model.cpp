@@ -270,8 +270,9 @@ ElbowModel build_elbow_model(const ElbowDescription& d, int specimen, const Elbo
                                 l.name);
       l0 = path.length / (1.0 + d.ligament_reference_strain);
     }
-    const forces::LigamentLaw law =
+    forces::LigamentLaw law =
         forces::blankevoort_law(l.alpha_N_per_m, l0, toe, d.ligament_damping_N_s_per_m);
+    law.damping_ramp_strain = d.damping_ramp_strain;
     if (wraps)
       m.add_force_element(std::make_shared<dynamics::BundleElement<3>>(l.name, bodies, law, g));
     else
@@ -285,9 +286,12 @@ ElbowModel build_elbow_model(const ElbowDescription& d, int specimen, const Elbo
     const double free_length = length - initial_tension / s.stiffness_N_per_m;
     if (!(free_length > 0.0))
       throw InputError(d.source + ": " + s.name + ": initial tension longer than the spring");
-    // Rahman: "a damping coefficient of 0.5 Ns/mm was included in each spring element".
-    forces::LinearSpring law{s.stiffness_N_per_m, free_length, forces::SpringMode::kTensionOnly,
-                             d.ligament_damping_N_s_per_m};
+    // Rahman: "a damping coefficient of 0.5 Ns/mm was included in each spring element". A
+    // tension-only linear spring is the Blankevoort law without toe region (alpha = k): used so
+    // that the damping onset ramp applies to these springs too.
+    forces::LigamentLaw law = forces::blankevoort_law(s.stiffness_N_per_m, free_length, 0.0,
+                                                      d.ligament_damping_N_s_per_m);
+    law.damping_ramp_strain = d.damping_ramp_strain;
     dynamics::BundleGeometry g;
     g.origin = engine_point(s.a_body, s.a);
     g.insertion = engine_point(s.b_body, s.b);

@@ -26,7 +26,10 @@
 // L0 = (path length at the initial posture) / (1 + reference_strain). IOM and DRUJ springs are
 // tension-only with their free length the initial length; the triceps free length makes its
 // initial tension the described one. Every spring element, ligament or linear, gets the ligament
-// damping (Rahman: "a damping coefficient of 0.5 Ns/mm was included in each spring element").
+// damping (Rahman: "a damping coefficient of 0.5 Ns/mm was included in each spring element"),
+// brought in over the strain 0..damping_ramp_strain after the bundle becomes taut
+// (forces/ligament_law.hpp): a sharp onset makes the tension jump by c Ldot, a discontinuity in
+// the state that Newton cannot step across (it failed on specimen 2's linear variant).
 #include <string>
 #include <vector>
 

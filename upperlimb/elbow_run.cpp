@@ -37,6 +37,7 @@ ElbowRun run_elbow_protocol(const ElbowModel& em) {
   system.generalized_force_scale = 1.0;
   numerics::NewmarkOptions options;
   options.increment_tolerance = 1e-9;
+  options.max_halvings = 12;  // kinks of the laws (slack-taut, contact onset) may need short steps
   numerics::NewmarkState<N, M> s;
   Vector q = Vector::Zero(N), qd = Vector::Zero(N), qdd, lambda;
   dynamics::accelerations(m, q, qd, 0.0, qdd, lambda);

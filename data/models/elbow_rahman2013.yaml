@@ -60,6 +60,8 @@ tester:
 ligament_law:
   toe_strain: 0.03            # eps_l (Rahman eq. 3-1, 3-2); the linear variant uses 3e-11
   damping_N_s_per_mm: 0.5    # in every spring element: ligaments, IOM, DRUJ, triceps (Rahman 3.2)
+  damping_ramp_strain: 0.001  # damping brought in over strain 0..0.001 once taut (not in Rahman;
+                              # a sharp onset is a jump Newton cannot step across)
   reference_strain: 0.02      # each bundle's strain at the initial flexion (placement rule above)
 
 contact:
