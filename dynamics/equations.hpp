@@ -419,7 +419,7 @@ void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& l
   }
   detail::add_element_loads<T>(model, k, t, force, moment);
   for (const Constraint& c : model.constraints()) {
-    if (c.released) continue;  // no force; its unknown is the gap
+    if (c.released) continue;                                 // no force; its unknown is the gap
     if (c.kind == ConstraintKind::CoordinateDrive) continue;  // a generalized force: kane_residual
     const T magnitude = T(lambda[c.first_algebraic]);
     if (c.kind == ConstraintKind::SurfaceContact) {
