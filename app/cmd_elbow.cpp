@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/command.hpp"
+#include "app/figure_options.hpp"
 #include "common/error.hpp"
 #include "common/output.hpp"
 #include "common/output_folder.hpp"
@@ -37,6 +38,7 @@ struct ElbowOptions {
   bool plots = true;
   bool quiet = false;
   bool variants = false;
+  FigureCommandOptions figure;
 };
 
 const std::vector<std::string> kKinematicColumns = {"ulna_x_mm",
@@ -116,7 +118,8 @@ NumericTable result_table(const upperlimb::ElbowModel& model, const upperlimb::E
 
 std::vector<plot::WrittenFigure> write_figures(const upperlimb::ElbowModel& model,
                                                const NumericTable& t,
-                                               const std::filesystem::path& out) {
+                                               const std::filesystem::path& out,
+                                               const plot::FigureOptions& format) {
   std::vector<plot::WrittenFigure> written;
   const std::vector<double> time = t.column("t_s");
   const std::string specimen = "specimen " + std::to_string(model.specimen);
@@ -151,7 +154,7 @@ std::vector<plot::WrittenFigure> write_figures(const upperlimb::ElbowModel& mode
   rr.add_series("x", time, t.column("radius_x_mm"));
   rr.add_series("y", time, t.column("radius_y_mm"));
   rr.add_series("z", time, t.column("radius_z_mm"));
-  written.push_back(plot::write_figure(kin, out / "elbow_kinematics"));
+  written.push_back(plot::write_figure(kin, out / "elbow_kinematics", format));
 
   plot::LineFigure forces;
   forces.title = "Elbow forces, " + specimen;
@@ -178,7 +181,7 @@ std::vector<plot::WrittenFigure> write_figures(const upperlimb::ElbowModel& mode
       if (e.role == upperlimb::ElementRole::kCartilageContact)
         con.add_series(e.name.substr(0, e.name.find(" (")), time, t.column(column_name(e.name)));
   }
-  written.push_back(plot::write_figure(forces, out / "elbow_forces"));
+  written.push_back(plot::write_figure(forces, out / "elbow_forces", format));
 
   plot::LineFigure energy;
   energy.title = "Energy books, " + specimen;
@@ -193,7 +196,7 @@ std::vector<plot::WrittenFigure> write_figures(const upperlimb::ElbowModel& mode
   e.add_series("dissipated", time, t.column("dissipated_J"));
   e.add_series("books error", time, t.column("books_error_J"));
   e.zero_line = true;
-  written.push_back(plot::write_figure(energy, out / "elbow_energy"));
+  written.push_back(plot::write_figure(energy, out / "elbow_energy", format));
   return written;
 }
 
@@ -293,6 +296,7 @@ void run(const ElbowOptions& o) {
                                      ? (data_dir() / "models" / "elbow_rahman2013.yaml").string()
                                      : o.model_path;
   const upperlimb::ElbowDescription description = upperlimb::read_elbow_description(model_path);
+  const plot::FigureOptions format = figure_options(o.figure);  // checked before the run
   if (o.variants) {
     run_variants(o, model_path, description);
     return;
@@ -343,7 +347,7 @@ void run(const ElbowOptions& o) {
       "excursion of this geometry, the triceps force stays far below Rahman's ~33 N unless the "
       "model file gives it an initial tension (triceps.initial_tension_N).");
   if (o.plots)
-    for (const auto& f : write_figures(model, table, out)) rr.add_figure(f);
+    for (const auto& f : write_figures(model, table, out, format)) rr.add_figure(f);
   rr.add_output(out / "elbow.csv", "kinematics, forces and energy books per time step");
   rr.add_output(out / "elbow.sto", "the same table for OpenSim");
   rr.write(out);
@@ -370,7 +374,9 @@ void setup(CLI::App& command) {
   command.add_flag("--linear-ligaments", options->linear_ligaments,
                    "no toe region: eps_l = 3e-11 (Rahman's linear-ligament variant)");
   command.add_flag("--plots,!--no-plots", options->plots,
-                   "write the figures (PNG + SVG, numbers as CSV; default on)");
+                   "write the figures (PNG + SVG unless --figure-formats, numbers as CSV; default "
+                   "on)");
+  add_figure_options(command, options->figure);
   command.add_flag("--variants", options->variants,
                    "run the four variants (wrapping on/off x toe region on/off) for all three "
                    "specimens and the one-way ANOVA of Rahman 4 -> OUT/variants.csv, report.md");
