@@ -68,23 +68,10 @@ std::string column_name(const std::string& element) {
 
 NumericTable result_table(const upperlimb::ElbowModel& model, const upperlimb::ElbowRun& run) {
   NumericTable t;
-  t.columns = {"t_s",
-               "top_ram_mm",
-               "bottom_ram_rotation_deg",
-               "ulna_x_mm",
-               "ulna_y_mm",
-               "ulna_z_mm",
-               "ulna_internal_external_deg",
-               "ulna_adduction_abduction_deg",
-               "ulna_flexion_deg",
-               "radius_x_mm",
-               "radius_y_mm",
-               "radius_z_mm",
-               "radius_internal_external_deg",
-               "radius_adduction_abduction_deg",
-               "radius_flexion_deg",
-               "top_ram_force_N",
-               "bottom_ram_torque_N_m"};
+  t.columns = {"t_s", "top_ram_mm", "bottom_ram_rotation_deg"};
+  t.columns.insert(t.columns.end(), kKinematicColumns.begin(), kKinematicColumns.end());
+  t.columns.push_back("top_ram_force_N");
+  t.columns.push_back("bottom_ram_torque_N_m");
   for (const upperlimb::ElbowElement& e : model.elements) t.columns.push_back(column_name(e.name));
   for (const char* c :
        {"kinetic_J", "gravity_J", "stored_J", "dissipated_J", "ram_work_J", "books_error_J"})

@@ -235,7 +235,21 @@ struct SensitivityCliOptions : CommonOptions {
   std::string parameters;
 };
 
+// "  LABEL: mean M, sd S; R^2 R; top inputs: a (src), b (src), ..." for one study output.
+void print_ranking(const std::string& label, const stats::ScalarDistribution& d,
+                   const stats::RegressionRanking& r,
+                   const std::vector<stats::InputDistribution>& inputs, std::size_t top) {
+  std::cout << "  " << label << ": mean " << format_significant(d.summary.mean, 5) << ", sd "
+            << format_significant(d.summary.sd, 3) << "; R^2 " << format_significant(r.r_squared, 3)
+            << "; top inputs:";
+  for (std::size_t k = 0; k < std::min(top, r.order.size()); ++k)
+    std::cout << (k ? "," : "") << ' ' << inputs[r.order[k]].name << " ("
+              << format_significant(r.src[r.order[k]], 3) << ")";
+  std::cout << '\n';
+}
+
 void run_sensitivity(const SensitivityCliOptions& o) {
+  OutputFolder::require_usable(o.output);
   const plot::FigureOptions figure = figure_options(o.figure);
   studies::SensitivityOptions options;
   options.samples = o.samples;
@@ -256,15 +270,8 @@ void run_sensitivity(const SensitivityCliOptions& o) {
     const std::size_t c = static_cast<std::size_t>(
         std::find(result.curve_names.begin(), result.curve_names.end(), name) -
         result.curve_names.begin());
-    const stats::RegressionRanking& r = result.rankings[c];
-    std::cout << "  peak " << name << ": mean "
-              << format_number(result.peak_distributions[c].summary.mean) << ", sd "
-              << format_number(result.peak_distributions[c].summary.sd) << "; R^2 "
-              << format_number(r.r_squared) << "; top inputs:";
-    for (std::size_t k = 0; k < std::min<std::size_t>(5, r.order.size()); ++k)
-      std::cout << (k ? "," : "") << ' ' << result.inputs[r.order[k]].name << " ("
-                << format_number(r.src[r.order[k]]) << ")";
-    std::cout << '\n';
+    print_ranking("peak " + name, result.peak_distributions[c], result.rankings[c], result.inputs,
+                  5);
   }
 }
 
@@ -294,17 +301,9 @@ void run_forward_sensitivity(const ForwardSensitivityCliOptions& o) {
             << result.inputs.size() << " inputs, " << seconds_text(result.seconds) << " on "
             << result.threads << " thread" << (result.threads == 1 ? "" : "s") << " -> " << o.output
             << '\n';
-  for (std::size_t c = 0; c < result.output_names.size(); ++c) {
-    const stats::RegressionRanking& r = result.rankings[c];
-    std::cout << "  " << result.output_names[c] << ": mean "
-              << format_significant(result.distributions[c].summary.mean, 5) << ", sd "
-              << format_significant(result.distributions[c].summary.sd, 3) << "; R^2 "
-              << format_significant(r.r_squared, 3) << "; top inputs:";
-    for (std::size_t k = 0; k < std::min<std::size_t>(3, r.order.size()); ++k)
-      std::cout << (k ? "," : "") << ' ' << result.inputs[r.order[k]].name << " ("
-                << format_significant(r.src[r.order[k]], 3) << ")";
-    std::cout << '\n';
-  }
+  for (std::size_t c = 0; c < result.output_names.size(); ++c)
+    print_ranking(result.output_names[c], result.distributions[c], result.rankings[c],
+                  result.inputs, 3);
 }
 
 void setup(CLI::App& command) {
