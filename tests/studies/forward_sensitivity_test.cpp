@@ -10,25 +10,16 @@
 #include "common/error.hpp"
 #include "lowerlimb/forward_case.hpp"
 #include "lowerlimb/forward_run.hpp"
+#include "tests/studies/study_scratch.hpp"
 
 namespace jointload::studies {
 namespace {
 
 namespace fs = std::filesystem;
 
-class ForwardSensitivity : public ::testing::Test {
+class ForwardSensitivity : public StudyScratch {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("jointload_forward_sensitivity_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
+  ForwardSensitivity() : StudyScratch("jointload_forward_sensitivity_") {}
   static std::string bundled_case() { return lowerlimb::default_forward_case_path(); }
   // The bundled case with every ligament pre-strained 2 % (so that any sample's equilibrium is
   // unique: lowerlimb/forward_knee_static.hpp).
@@ -42,7 +33,6 @@ class ForwardSensitivity : public ::testing::Test {
     }
     return write("prestrained_case.yaml", text);
   }
-  fs::path dir_;
 };
 
 const char* kFive =

@@ -10,29 +10,19 @@
 #include "common/error.hpp"
 #include "common/output.hpp"
 #include "lowerlimb/inverse_run.hpp"
+#include "tests/studies/study_scratch.hpp"
 
 namespace jointload::studies {
 namespace {
 
 namespace fs = std::filesystem;
 
-class Sensitivity : public ::testing::Test {
+class Sensitivity : public StudyScratch {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("jointload_sensitivity_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
+  Sensitivity() : StudyScratch("jointload_sensitivity_") {}
   static std::string subject() {
     return (fs::path(JOINTLOAD_SOURCE_DIR) / "data/subjects/sample_normal.yaml").string();
   }
-  fs::path dir_;
 };
 
 const char* kFour =
