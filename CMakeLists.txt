@@ -44,7 +44,10 @@ if(JOINTLOAD_FUZZ)
   target_link_options(jointload_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Where the bundled inputs live (the JOINTLOAD_DATA environment variable overrides it at run time).
+include(GNUInstallDirs)
+
+# Where the bundled inputs live in the source tree; an installed tree finds its own copy
+# (common/data_folder.hpp), and the JOINTLOAD_DATA environment variable overrides both.
 set(JOINTLOAD_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Version string: CMake project version plus the git commit when built from a checkout.
@@ -76,9 +79,15 @@ function(jointload_library folder)
     file(WRITE ${sources} "")
   endif()
   add_library(${name} STATIC ${sources})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                             ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  # Installed, the headers lie under include/jointload/<folder>/: include/jointload makes the
+  # project's own "kane/model.hpp" includes resolve, include/ the <jointload/kane/model.hpp> form.
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                             $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/jointload>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${name} PRIVATE jointload_warnings)
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${folder})  # jointload::<folder>
+  set_property(GLOBAL APPEND PROPERTY JOINTLOAD_LIBRARIES ${name})
   set(uses_targets "")
   foreach(used ${ARG_USES})
     list(APPEND uses_targets jointload_${used})
@@ -89,7 +98,7 @@ function(jointload_library folder)
 endfunction()
 
 jointload_library(common EXTERNAL Eigen3::Eigen yaml-cpp Threads::Threads)
-target_compile_definitions(jointload_common PUBLIC JOINTLOAD_DATA_DIR="${JOINTLOAD_DATA_DIR}")
+target_compile_definitions(jointload_common PRIVATE JOINTLOAD_DATA_DIR="${JOINTLOAD_DATA_DIR}")
 jointload_library(numerics USES common EXTERNAL Eigen3::Eigen Ceres::ceres)
 jointload_library(stats USES common EXTERNAL Boost::boost)
 jointload_library(plot USES common stats EXTERNAL PkgConfig::PLPLOT)
@@ -108,6 +117,8 @@ file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(jointload ${app_sources})
 target_link_libraries(jointload PRIVATE jointload_studies CLI11::CLI11 jointload_warnings)
 set_target_properties(jointload PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+include(cmake/install.cmake)  # cmake --install: the libraries, headers, data and the command
 
 if(JOINTLOAD_BUILD_TESTS)
   enable_testing()
@@ -149,6 +160,16 @@ if(JOINTLOAD_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
                    -DLAYERS_FILE=${CMAKE_CURRENT_BINARY_DIR}/layers.txt
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/layering.cmake)
+  # An outside project built with find_package(jointload) against the installed tree (needs the
+  # whole project built, as `cmake --install` does).
+  add_test(NAME install_consumer
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                   -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                   -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_consumer.cmake)
+  set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
 endif()
 
 if(JOINTLOAD_BUILD_BENCH)
@@ -160,6 +181,7 @@ if(JOINTLOAD_BUILD_BENCH)
     add_executable(bench_${stem} ${source})
     target_link_libraries(bench_${stem} PRIVATE jointload_lowerlimb jointload_forces
                           benchmark::benchmark jointload_warnings)
+    target_compile_definitions(bench_${stem} PRIVATE JOINTLOAD_DATA_DIR="${JOINTLOAD_DATA_DIR}")
     if(stem MATCHES "^study_")  # benchmarks of whole studies
       target_link_libraries(bench_${stem} PRIVATE jointload_studies)
     endif()

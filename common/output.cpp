@@ -337,9 +337,4 @@ void ensure_directory(const std::filesystem::path& folder) {
     throw InputError(location(folder.string()) + "cannot create folder: " + error.message());
 }
 
-std::filesystem::path data_dir() {
-  if (const char* env = std::getenv("JOINTLOAD_DATA"); env && *env) return env;
-  return JOINTLOAD_DATA_DIR;
-}
-
 }  // namespace jointload

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "common/data_folder.hpp"  // data_dir(), used with the writers by most commands
+
 namespace jointload {
 
 class AtomicFile {
@@ -83,8 +85,5 @@ void write_csv_and_sto(const std::filesystem::path& csv_path, const std::filesys
 
 // Creates the folder (and parents); throws InputError naming it when that fails.
 void ensure_directory(const std::filesystem::path& folder);
-
-// Bundled data folder: $JOINTLOAD_DATA when set, else the source tree's data/ (set at build time).
-std::filesystem::path data_dir();
 
 }  // namespace jointload
