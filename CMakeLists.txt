@@ -127,6 +127,14 @@ if(JOINTLOAD_BUILD_TESTS)
   # tests/<folder>/*.cpp -> test_<folder>, linked with jointload_<folder> only (and, through it,
   # what that library uses); tests/app drives the jointload binary and may read its outputs with
   # any library.
+  # The libraries that read what users give and what they call (CSV, YAML, .sto/.mot, C3D, TRC,
+  # model descriptions, parameter checks, meshes): scripts/sanitize.sh builds and runs their tests
+  # under ASan + UBSan in CI: target input_boundary_tests, and their ctest labels as one regex in
+  # input_boundary_labels.txt for `ctest -L`.
+  set(JOINTLOAD_INPUT_BOUNDARY common numerics kane forces kinematics_input model)
+  add_custom_target(input_boundary_tests)
+  string(JOIN "|" boundary_labels ${JOINTLOAD_INPUT_BOUNDARY})
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/input_boundary_labels.txt "^(${boundary_labels})$\n")
   foreach(folder common numerics stats plot kane forces dynamics model kinematics_input lowerlimb report studies
                  app)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
@@ -142,8 +150,13 @@ if(JOINTLOAD_BUILD_TESTS)
       target_compile_definitions(test_${folder} PRIVATE
         JOINTLOAD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
         JOINTLOAD_BINARY="$<TARGET_FILE:jointload>")
+      if(folder IN_LIST JOINTLOAD_INPUT_BOUNDARY)
+        add_dependencies(input_boundary_tests test_${folder})
+      endif()
+      # Labelled by folder: `ctest -L '^(common|model)$'`.
       gtest_discover_tests(test_${folder} DISCOVERY_TIMEOUT 60
-                           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+                           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                           PROPERTIES LABELS ${folder})
     endif()
   endforeach()
   # Simbody (Debian libsimbody-dev) is an independent engine for the forward-dynamics checks only;

@@ -44,8 +44,6 @@ set_target_properties(jointload_warnings PROPERTIES EXPORT_NAME build_flags)
 install(TARGETS ${jointload_libraries} jointload_all jointload_warnings EXPORT jointloadTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT jointloadTargets NAMESPACE jointload:: DESTINATION ${JOINTLOAD_CMAKE_DIR})
-export(EXPORT jointloadTargets NAMESPACE jointload::
-       FILE ${PROJECT_BINARY_DIR}/jointloadTargets.cmake)
 configure_package_config_file(cmake/jointloadConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/jointloadConfig.cmake
                               INSTALL_DESTINATION ${JOINTLOAD_CMAKE_DIR}

@@ -4,6 +4,10 @@
 // malloc family (glibc's documented way of replacing malloc) forwards to glibc's __libc_*
 // functions. Include in exactly one source file of a test binary.
 //
+// Under AddressSanitizer (-DJOINTLOAD_SANITIZE=ON, scripts/sanitize.sh) the sanitizer owns the
+// malloc family, so a replacement would hand its blocks to glibc's free; the count then comes from
+// the sanitizer allocator's own hook, which sees the same allocations.
+//
 // Why not Eigen's EIGEN_RUNTIME_NO_MALLOC with set_is_malloc_allowed(false): its check is an
 // eigen_assert, compiled out in the Release build the tests run in, and it sees only Eigen's own
 // allocations, not a std::vector or std::string grown on the way.
@@ -11,6 +15,15 @@
 #include <cerrno>
 #include <cstddef>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define JOINTLOAD_HEAP_COUNTER_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define JOINTLOAD_HEAP_COUNTER_SANITIZER 1
+#endif
+#endif
+
+#ifndef JOINTLOAD_HEAP_COUNTER_SANITIZER
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
@@ -18,6 +31,7 @@ void* __libc_realloc(void* pointer, std::size_t size);
 void* __libc_memalign(std::size_t alignment, std::size_t size);
 void __libc_free(void* pointer);
 }
+#endif
 
 namespace jointload::testing {
 
@@ -45,6 +59,18 @@ class HeapCounter {
 
 }  // namespace jointload::testing
 
+#ifdef JOINTLOAD_HEAP_COUNTER_SANITIZER
+extern "C" int __sanitizer_install_malloc_and_free_hooks(
+    void (*malloc_hook)(const volatile void* pointer, std::size_t size),
+    void (*free_hook)(const volatile void* pointer));
+
+namespace jointload::testing {
+inline void sanitizer_malloc_hook(const volatile void*, std::size_t) { note_heap_allocation(); }
+inline void sanitizer_free_hook(const volatile void*) {}
+[[maybe_unused]] const int sanitizer_hooks_installed =  // once: the header is in one file
+    __sanitizer_install_malloc_and_free_hooks(sanitizer_malloc_hook, sanitizer_free_hook);
+}  // namespace jointload::testing
+#else
 extern "C" {
 void* malloc(std::size_t size) {
   jointload::testing::note_heap_allocation();
@@ -73,3 +99,4 @@ int posix_memalign(void** pointer, std::size_t alignment, std::size_t size) {
 }
 void free(void* pointer) { __libc_free(pointer); }
 }
+#endif

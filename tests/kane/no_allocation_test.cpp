@@ -2,6 +2,8 @@
 // Counted at malloc itself (tests/heap_counter.hpp): Eigen's allocations as well as operator new's.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "kane/kane.hpp"
 #include "random_system.hpp"
 #include "tests/heap_counter.hpp"
@@ -30,6 +32,21 @@ TEST(KaneNoAllocation, AssembleAndSolveAllocateNothing) {
   EXPECT_EQ(allocations, 0);
   EXPECT_TRUE(status.solved());
   EXPECT_LT((data.unknowns - first).norm(), 1e-12 * first.norm());
+}
+
+// The counter itself (also under AddressSanitizer, where it counts through the sanitizer's hook):
+// an Eigen dynamic vector and a std::vector are both seen.
+TEST(KaneNoAllocation, CounterSeesEigenAndStandardAllocations) {
+  long allocations = 0;
+  {
+    const jointload::testing::HeapCounter counter;
+    Eigen::VectorXd v(100);
+    v.setZero();
+    std::vector<int> w(10);
+    allocations = counter.count();
+    EXPECT_EQ(v.sum() + static_cast<double>(w.size()), 10.0);
+  }
+  EXPECT_EQ(allocations, 2);
 }
 
 }  // namespace

@@ -14,13 +14,15 @@ std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
 }  // namespace
 
-void* operator new(std::size_t size) {
+// Not inlined: inlined into gtest's `new TestClass` / `delete`, gcc -O1 with the sanitizers
+// (scripts/sanitize.sh) sees operator new's block reach free() and warns -Wmismatched-new-delete.
+[[gnu::noinline]] void* operator new(std::size_t size) {
   if (counting.load()) ++allocations;
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace jointload::kin {
 namespace {
