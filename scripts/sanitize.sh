@@ -3,7 +3,7 @@
 # -DJOINTLOAD_SANITIZE=ON, -O1 -g1, build in build-asan/): a sanitizer report aborts the test that
 # caused it, which fails, and so does the script.
 #   scripts/sanitize.sh            the input-boundary libraries' tests (what .ci/run runs)
-#   scripts/sanitize.sh all        the whole suite (longer than CI's time on 2 cores)
+#   scripts/sanitize.sh all        the whole suite (longer than CI's time on 2 cores: .ci/run)
 #   scripts/sanitize.sh FOLDER...  the tests of these folders, e.g. scripts/sanitize.sh lowerlimb
 # The input boundary (CMakeLists.txt, JOINTLOAD_INPUT_BOUNDARY): common (CSV and YAML readers,
 # output paths), kinematics_input (registration tables, .sto/.mot, subjects, fitted kinematics,
