@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "common/output.hpp"
 #include "common/table.hpp"
 
 namespace jointload::kin {
@@ -650,8 +651,16 @@ C3dContents parse_c3d(const std::string& bytes, const std::string& source,
       long fourth;
       if (out.format.float_data) {
         x = {d.f32(at), d.f32(at + 4), d.f32(at + 8)};
+        // The float of the integer files' 16-bit word: negative, NaN, or 32768-65535 (the sign
+        // bit of the word set) mark a gap; beyond 65535 it is no 16-bit word (and converting it
+        // to an integer would overflow).
         const double w = d.f32(at + 12);
-        fourth = std::isfinite(w) ? static_cast<long>(w) : -1;
+        if (w > 65535.0)
+          throw InputError(location(source, 0, "POINT data") + "frame " +
+                           std::to_string(first_frame + f) + ", point '" + m.names[i] +
+                           "': word 4 (residual and camera mask) is " + format_significant(w, 6) +
+                           ", not a 16-bit value");
+        fourth = std::isfinite(w) && w >= 0.0 && w < 32768.0 ? static_cast<long>(w) : -1;
       } else {
         x = {double(d.i16(at)), double(d.i16(at + 2)), double(d.i16(at + 4))};
         fourth = d.i16(at + 6);

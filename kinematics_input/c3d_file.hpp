@@ -18,7 +18,9 @@
 //    reals already in POINT:UNITS). Word 4 of each point, read as a signed integer (the float
 //    converted to an integer in float files), is negative for an invalid point -> a gap (NaN);
 //    otherwise its low byte times |POINT:SCALE| is the residual (0: interpolated or filtered, still
-//    valid). POINT:UNITS mm, cm, m or in are converted to metres (absent: mm).
+//    valid). In float files 32768-65535 (the word's sign bit) and NaN are gaps too, and a value
+//    beyond 65535 (no 16-bit word) is refused naming the frame and the point. POINT:UNITS mm, cm, m
+//    or in are converted to metres (absent: mm).
 //  - Marker names: POINT:LABELS (LABELS2 ...), Vicon subject prefixes removed ("JW:RHeel" ->
 //    "RHeel", see C3dReadOptions).
 //  - Frame count: POINT:FRAMES (int16 read unsigned, or float); when it is 65535 the count is taken

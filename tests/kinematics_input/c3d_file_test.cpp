@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "c3d_writer.hpp"
@@ -346,6 +347,34 @@ TEST(C3dFile, TruncatedFileIsRefusedNamingTheDataSection) {
   const std::string header_only = error_of(bytes.substr(0, 300), "tiny.c3d");
   EXPECT_NE(header_only.find("tiny.c3d: 'header': file truncated"), std::string::npos)
       << header_only;
+}
+
+// Issue 16, found by fuzz_c3d: a float file's word 4 of -1.7e38 was converted to long
+// (undefined behaviour). Beyond 65535 it is refused; 32768-65535 has the 16-bit word's sign bit
+// set, which integer files read as negative: a gap.
+TEST(C3dFile, FloatWordFourOutsideSixteenBitsIsAGapOrRefused) {
+  SyntheticC3d c = markers_file(Processor::Intel, true);
+  c.camera_mask = 0x90;  // word 4 = 0x90xx: sign bit set
+  const C3dContents signed_bit = parse(c);
+  EXPECT_TRUE(std::isnan(signed_bit.trial.markers.positions[0][0].x()));
+  EXPECT_TRUE(std::isnan(signed_bit.trial.markers.residuals[2][39]));
+
+  // The last 4 bytes are the last frame's last point's word 4 (no analog data).
+  std::string bytes = testing::write_c3d(markers_file(Processor::Intel, true));
+  for (const float word : {1e30f, -1.7e38f}) {
+    std::memcpy(&bytes[bytes.size() - 4], &word, 4);
+    if (word > 0) {
+      const std::string message = error_of(bytes, "w.c3d");
+      EXPECT_NE(message.find("w.c3d: 'POINT data': frame 70, point 'LHeel': word 4 (residual and "
+                             "camera mask) is 1e+30, not a 16-bit value"),
+                std::string::npos)
+          << message;
+    } else {
+      const C3dContents gap = parse_c3d(bytes, "w.c3d");
+      EXPECT_TRUE(std::isnan(gap.trial.markers.positions[2][39].x()));
+      EXPECT_FALSE(std::isnan(gap.trial.markers.positions[2][38].x()));
+    }
+  }
 }
 
 TEST(C3dFile, WrongParameterBlockPointerIsRefused) {
