@@ -234,7 +234,8 @@ class ParameterReader {
     const double v = q.numbers[0];
     if (q.type == 2 && v < 0) return static_cast<long>(v) + 65536;
     if (q.type == 1 && v < 0) return static_cast<long>(v) + 256;
-    if (!(v >= 0) || v != std::floor(v))
+    // Up to C3D's unsigned 32-bit frame numbers; a larger float would overflow the conversion.
+    if (!(v >= 0) || v != std::floor(v) || v > 4294967295.0)
       throw InputError(location(source_, 0, field(group, name)) + "is not a count");
     return static_cast<long>(v);
   }

@@ -339,6 +339,16 @@ TEST(C3dFile, FrameCountConventionsBeyond65535) {
   EXPECT_EQ(parse(c).trial.markers.frame_count(), 65535);
 }
 
+// Issue 16, found by fuzz_c3d: a float count of 5.9e20 was converted to long (undefined
+// behaviour); counts stop at C3D's unsigned 32-bit frame numbers.
+TEST(C3dFile, FloatCountBeyondThirtyTwoBitsIsRefused) {
+  SyntheticC3d c = markers_file(Processor::Intel, true);
+  c.point_frames_type = 4;
+  c.point_frames_value = 5.8799e20;
+  const std::string message = error_of(testing::write_c3d(c), "n.c3d");
+  EXPECT_NE(message.find("n.c3d: 'POINT:FRAMES': is not a count"), std::string::npos) << message;
+}
+
 TEST(C3dFile, TruncatedFileIsRefusedNamingTheDataSection) {
   const std::string bytes = testing::write_c3d(markers_file(Processor::Intel, true));
   const std::string message = error_of(bytes.substr(0, bytes.size() - 100), "short.c3d");
