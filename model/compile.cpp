@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "common/error.hpp"
 #include "common/output.hpp"
@@ -403,6 +404,18 @@ Eigen::Matrix3d read_inertia(const YamlNode& node, double mass, const Builder& b
   return inertia;
 }
 
+// kane::Model refuses what it cannot build (a load acting and reacting on one body, a name given
+// twice ...) with std::invalid_argument; from a description that is bad input: an InputError at
+// the entry that asked for it (FILE:LINE:'field'), found by fuzz_model_description.
+template <class Add>
+decltype(auto) at_entry(const YamlNode& entry, Add&& add) {
+  try {
+    return add();
+  } catch (const std::invalid_argument& e) {
+    entry.fail(e.what());
+  }
+}
+
 void read_bodies(const YamlNode& root, Builder& b) {
   for (const auto& [name, body] : root.child("bodies").entries()) {
     const double mass = b.positive(body.child("mass_kg"));
@@ -423,7 +436,7 @@ void read_bodies(const YamlNode& root, Builder& b) {
           .fail("is not finite (from mass_kg = " + format_number(mass) + ")");
     if (b.kane().body_count() >= kane::kMaxBodies)
       body.fail("at most " + std::to_string(kane::kMaxBodies) + " bodies are supported");
-    const kane::BodyId id = b.kane().add_body(name, mass, inertia);
+    const kane::BodyId id = at_entry(body, [&] { return b.kane().add_body(name, mass, inertia); });
     b.set_body_origin(id, mass_centre);
   }
 }
@@ -434,7 +447,8 @@ void read_points(const YamlNode& root, Builder& b) {
   for (const auto& [name, point] : points->entries()) {
     const kane::BodyId body = b.body(point.child("body"));
     const Eigen::Vector3d at = b.vector3(point.child("at_m"));
-    b.kane().add_point(name, body, at - b.from_origin_to_mass_centre(body));
+    at_entry(point,
+             [&] { b.kane().add_point(name, body, at - b.from_origin_to_mass_centre(body)); });
   }
 }
 
@@ -453,11 +467,13 @@ void read_speeds(const YamlNode& root, Builder& b) {
       bodies.push_back(id);
     }
     if (bodies.empty()) bodies_node.fail("name at least one body");
-    if (rotate)
-      b.kane().add_rotation_speed(name, bodies, b.axis(speed.child("about")),
-                                  b.point(speed.child("through")));
-    else
-      b.kane().add_translation_speed(name, bodies, b.axis(speed.child("along")));
+    at_entry(speed, [&] {
+      if (rotate)
+        b.kane().add_rotation_speed(name, bodies, b.axis(speed.child("about")),
+                                    b.point(speed.child("through")));
+      else
+        b.kane().add_translation_speed(name, bodies, b.axis(speed.child("along")));
+    });
   }
 }
 
@@ -485,11 +501,13 @@ void read_unknowns(const YamlNode& root, Builder& b) {
     const LoadTarget t = load_target(spec, b);
     if (b.kane().unknown_count() >= kane::kMaxUnknowns)
       spec.fail("at most " + std::to_string(kane::kMaxUnknowns) + " unknowns are supported");
-    if (t.kind == kane::LoadKind::Force)
-      b.kane().add_unknown_force(name, t.on, b.point(spec.child("at")), b.axis(spec.child("along")),
-                                 t.reaction_on);
-    else
-      b.kane().add_unknown_torque(name, t.on, b.axis(spec.child("about")), t.reaction_on);
+    at_entry(spec, [&] {
+      if (t.kind == kane::LoadKind::Force)
+        b.kane().add_unknown_force(name, t.on, b.point(spec.child("at")),
+                                   b.axis(spec.child("along")), t.reaction_on);
+      else
+        b.kane().add_unknown_torque(name, t.on, b.axis(spec.child("about")), t.reaction_on);
+    });
     spec.has("meaning");  // free text for readers of the file
     b.model().unknown_slot.push_back(b.model().quantities.add(
         name, t.kind == kane::LoadKind::Force ? Dimension::Force : Dimension::Torque));
@@ -504,10 +522,12 @@ std::vector<KnownLoadInputs::Entry> read_known_loads(const YamlNode& root, Build
     const std::string name = spec.text("name");
     const LoadTarget t = load_target(spec, b);
     const kane::BodyId frame = spec.has("frame") ? b.body(spec.child("frame")) : kane::kGround;
-    const kane::LoadId id =
-        t.kind == kane::LoadKind::Force
-            ? b.kane().add_known_force(name, t.on, b.point(spec.child("at")), t.reaction_on, frame)
-            : b.kane().add_known_torque(name, t.on, t.reaction_on, frame);
+    const kane::LoadId id = at_entry(spec, [&] {
+      return t.kind == kane::LoadKind::Force
+                 ? b.kane().add_known_force(name, t.on, b.point(spec.child("at")), t.reaction_on,
+                                            frame)
+                 : b.kane().add_known_torque(name, t.on, t.reaction_on, frame);
+    });
     const std::string input = spec.text("input");
     const Dimension dimension =
         t.kind == kane::LoadKind::Force ? Dimension::Force : Dimension::Torque;
@@ -532,11 +552,13 @@ void read_dependent_loads(const YamlNode& root, Builder& b) {
   for (const YamlNode& spec : loads->items()) {
     const std::string name = spec.text("name");
     const LoadTarget t = load_target(spec, b);
-    const kane::LoadId id =
-        t.kind == kane::LoadKind::Force
-            ? b.kane().add_dependent_force(name, t.on, b.point(spec.child("at")),
-                                           b.axis(spec.child("along")), t.reaction_on)
-            : b.kane().add_dependent_torque(name, t.on, b.axis(spec.child("about")), t.reaction_on);
+    const kane::LoadId id = at_entry(spec, [&] {
+      return t.kind == kane::LoadKind::Force
+                 ? b.kane().add_dependent_force(name, t.on, b.point(spec.child("at")),
+                                                b.axis(spec.child("along")), t.reaction_on)
+                 : b.kane().add_dependent_torque(name, t.on, b.axis(spec.child("about")),
+                                                 t.reaction_on);
+    });
     b.model().dependent_loads.push_back(id);
     b.model().dependent_slot.push_back(b.model().quantities.add(
         name, t.kind == kane::LoadKind::Force ? Dimension::Force : Dimension::Torque));

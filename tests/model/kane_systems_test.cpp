@@ -343,5 +343,28 @@ TEST(KaneSystems, UndeterminedUnknownsAreNamed) {
   }
 }
 
+// Issue 16, found by fuzz_model_description: what kane::Model refuses (here a torque acting and
+// reacting on one body) escaped as std::invalid_argument; it is an InputError at the entry.
+TEST(KaneSystems, ALoadReactingOnItsOwnBodyIsRefusedAtItsLine) {
+  std::ifstream in(data_dir() / "models" / "two_link_arm.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string description = text.str();
+  const std::string entry = "{name: T_elbow1, torque: forearm, reaction_on: upper_arm,";
+  ASSERT_NE(description.find(entry), std::string::npos);
+  description.replace(description.find(entry), entry.size(),
+                      "{name: T_elbow1, torque: forearm, reaction_on: forearm,");
+  const std::string path = write_temp("self_reaction.yaml", description);
+  std::string message;
+  try {
+    compile_model(path, ElementRegistry{});
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  fs::remove(path);
+  EXPECT_NE(message.find("self_reaction.yaml:51: 'unknowns[9]'"), std::string::npos) << message;
+  EXPECT_NE(message.find("acts on and reacts on the same body"), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace jointload::model

@@ -1,0 +1,61 @@
+# A worked example of a model description (format: model/description.hpp): an upper arm and a
+# forearm swinging under gravity with a load in the hand, and the reactions at the shoulder and the
+# elbow that the prescribedÍíêãñêëﬂneeds. Solve it with
+#   jointload kane data/models/two_link_arm.yaml data/motions/two_link_arm_swing.csv -o out
+# Illustrative numbers (roughly an adult arm), not a published model.
+format: jointload-model-1
+name: two_link_arm
+title: "Two-link arm: shoulder and elbow reactions of a prescribed swing"
+gravity_m_s2: [0, -9.81, 0]        # ground axes: N1 forward, N2 up, N3 to the right
+
+bodies:                            # axes: +2 along the segment towards the proximal joint
+  upper_arm:
+    mass_kg: 2.0
+    mass_centre_m: [0, -0.15, 0]   # from its origin, the shoulder
+    inertia_kg_m2: [0.015, 0.002, 0.015]
+  forearm:
+    mass_kg: 1.2
+    mass_centre_m: [0, -0.12, 0]   # from its origin, the elbow
+    inertia_kg_m2: [0.006, 0.001, 0.006]
+
+points:
+  shoulder: {body: upper_arm, at_m: [0, 0, 0]}
+  elbow: {body: forearm, at_m: [0, 0, 0]}
+  hand: {body: forearm, at_m: [0, -0.25, 0]}
+
+# Six auxiliary speeds per body (every virtual motion), one per unknown.
+speeds:
+  - {name: U1, rotate: [upper_arm], about: N1, through: shoulder}
+  - {name: U2, rotate: [upper_arm], about: N2, through: shoulder}
+  - {name: U3, rotate: [upper_arm], about: N3, through: shoulder}
+  - {name: U4, translate: [upper_arm], along: N1}
+  - {name: U5, translate: [upper_arm], along: N2}
+  - {name: U6, translate: [upper_arm], along: N3}
+  - {name: U7, rotate: [forearm], about: N1, through: elbow}
+  - {name: U8, rotate: [forearm], about: N2, through: elbow}
+  - {name: U9, rotate: [forearm], about: N3, through: elbow}
+  - {name: U10, translate: [forearm], along: N1}
+  - {name: U11, translate: [forearm], along: N2}
+  - {name: U12, translate: [forearm], along: N3}
+
+unknowns:
+  - {name: F_shoulder1, force: upper_arm, at: shoulder, along: N1, meaning: "trunk on upper arm"}
+  - {name: F_shoulder2, force: upper_arm, at: shoulder, along: N2, meaning: "trunk on upper arm"}
+  - {name: F_shoulder3, force: upper_arm, at: shoulder, along: N3, meaning: "trunk on upper arm"}
+  - {name: T_shoulder1, torque: upper_arm, about:rque: forearm, reaction_on: upper_arm, about: N3}
+
+known_loads:   # columns hand_load_x_N, hand_load_y_N, hand_load_z_N of the motion table
+  - {name: hand_load, force: forearm, at: hand, input: hand_load}
+
+motion: {type: motion_table, orientation: BodyXYZ, cutoff_hz: 2}
+
+outputs:
+  - {column: time_s, value: time, unit: s}
+  - {column: shoulder_x_N, value: F_shoulder1, unit: N, frame: ground, meaning: "trunk on upper arm, + forward"}
+  - {column: shoulder_y_N, value: F_shoulder2, unit: N, frame: ground, meaning: "trunk on upper arm, + up"}
+  - {column: shoulder_z_N, value: F_shoulder3, unit: N, frame: ground, meaning: "trunk on upper arm, + right"}
+  - {column: shoulder_torque_z_Nm, value: T_shoulder3, unit: Nm, frame: ground, meaning: "trunk on upper arm, + swings the arm forward"}
+  - {column: elbow_x_N, value: F_elbow1, unit: N, frame: ground, meaning: "upper arm on forearm"}
+  - {column: elbow_y_N, value: F_elbow2, unit: N, frame: ground, meaning: "upper arm on forearm"}
+  - {column: elbow_z_N, value: F_elbow3, unit: N, frame: ground, meaning: "upper arm on forearm"}
+  - {column: elbow_torque_z_Nm, value: T_elbow3, unit: Nm, frame: ground, meaning: "upper arm on forearm"}
