@@ -436,7 +436,9 @@ void read_bodies(const YamlNode& root, Builder& b) {
           .fail("is not finite (from mass_kg = " + format_number(mass) + ")");
     if (b.kane().body_count() >= kane::kMaxBodies)
       body.fail("at most " + std::to_string(kane::kMaxBodies) + " bodies are supported");
-    const kane::BodyId id = at_entry(body, [&] { return b.kane().add_body(name, mass, inertia); });
+    const std::string& body_name = name;  // a structured binding: lambdas capture it from C++20
+    const kane::BodyId id =
+        at_entry(body, [&] { return b.kane().add_body(body_name, mass, inertia); });
     b.set_body_origin(id, mass_centre);
   }
 }
@@ -447,8 +449,10 @@ void read_points(const YamlNode& root, Builder& b) {
   for (const auto& [name, point] : points->entries()) {
     const kane::BodyId body = b.body(point.child("body"));
     const Eigen::Vector3d at = b.vector3(point.child("at_m"));
-    at_entry(point,
-             [&] { b.kane().add_point(name, body, at - b.from_origin_to_mass_centre(body)); });
+    const std::string& point_name = name;  // a structured binding (see read_bodies)
+    at_entry(point, [&] {
+      b.kane().add_point(point_name, body, at - b.from_origin_to_mass_centre(body));
+    });
   }
 }
 
