@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "common/output.hpp"
 #include "common/table.hpp"
 
 namespace jointload::kin {
@@ -233,7 +234,8 @@ class ParameterReader {
     const double v = q.numbers[0];
     if (q.type == 2 && v < 0) return static_cast<long>(v) + 65536;
     if (q.type == 1 && v < 0) return static_cast<long>(v) + 256;
-    if (!(v >= 0) || v != std::floor(v))
+    // Up to C3D's unsigned 32-bit frame numbers; a larger float would overflow the conversion.
+    if (!(v >= 0) || v != std::floor(v) || v > 4294967295.0)
       throw InputError(location(source_, 0, field(group, name)) + "is not a count");
     return static_cast<long>(v);
   }
@@ -650,8 +652,16 @@ C3dContents parse_c3d(const std::string& bytes, const std::string& source,
       long fourth;
       if (out.format.float_data) {
         x = {d.f32(at), d.f32(at + 4), d.f32(at + 8)};
+        // The float of the integer files' 16-bit word: negative, NaN, or 32768-65535 (the sign
+        // bit of the word set) mark a gap; beyond 65535 it is no 16-bit word (and converting it
+        // to an integer would overflow).
         const double w = d.f32(at + 12);
-        fourth = std::isfinite(w) ? static_cast<long>(w) : -1;
+        if (w > 65535.0)
+          throw InputError(location(source, 0, "POINT data") + "frame " +
+                           std::to_string(first_frame + f) + ", point '" + m.names[i] +
+                           "': word 4 (residual and camera mask) is " + format_significant(w, 6) +
+                           ", not a 16-bit value");
+        fourth = std::isfinite(w) && w >= 0.0 && w < 32768.0 ? static_cast<long>(w) : -1;
       } else {
         x = {double(d.i16(at)), double(d.i16(at + 2)), double(d.i16(at + 4))};
         fourth = d.i16(at + 6);
