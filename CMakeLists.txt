@@ -203,6 +203,9 @@ if(JOINTLOAD_BUILD_BENCH)
     target_link_libraries(bench_${stem} PRIVATE jointload_lowerlimb jointload_forces
                           benchmark::benchmark jointload_warnings)
     target_compile_definitions(bench_${stem} PRIVATE JOINTLOAD_DATA_DIR="${JOINTLOAD_DATA_DIR}")
+    if(stem MATCHES "^elbow_")  # Rahman's elbow (upperlimb)
+      target_link_libraries(bench_${stem} PRIVATE jointload_upperlimb)
+    endif()
     if(stem MATCHES "^study_")  # benchmarks of whole studies
       target_link_libraries(bench_${stem} PRIVATE jointload_studies)
     endif()
