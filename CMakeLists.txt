@@ -34,6 +34,11 @@ if(JOINTLOAD_SANITIZE)
   target_compile_options(jointload_warnings INTERFACE -fsanitize=address,undefined
                          -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(jointload_warnings INTERFACE -fsanitize=address,undefined)
+  # GCC's manual: sanitizers raise the rate of false -Wmaybe-uninitialized (seen in std::regex's
+  # std::function at -O1, tests/lowerlimb/knee_description_test.cpp); the normal build keeps it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(jointload_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 if(JOINTLOAD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
