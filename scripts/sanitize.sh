@@ -35,5 +35,7 @@ fi
 # abort_on_error and halt_on_error: a report ends the test process, never a line in a passing test.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+# System libraries' process-lifetime allocations (fontconfig, libltdl under PLplot): scripts/lsan.supp.
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$(pwd)/scripts/lsan.supp:print_suppressions=0}"
 ctest --test-dir build-asan "${select[@]}" -j"$jobs" --output-on-failure
 echo "sanitize.sh: ${*:-input boundary}: clean under AddressSanitizer + UBSan"

@@ -210,10 +210,12 @@ TEST_F(RollbackStudy, LoadsRiseWithAnteriorTranslationAndFallWithRollback) {
 }
 
 TEST_F(RollbackStudy, PercentChangesHaveTheSignsOfTable3_1) {
+  // Held for the loop: a pointer into the returned temporary would dangle (ASan found it).
+  const std::vector<ThesisRollbackRow> table = outten2005_table_3_1();
   for (const RollbackCase& c : result_->cases) {
     if (c.kind != WhatIf::ContactTranslation) continue;
     const ThesisRollbackRow* row = nullptr;
-    for (const ThesisRollbackRow& t : outten2005_table_3_1())
+    for (const ThesisRollbackRow& t : table)
       if (t.translation_mm == c.value_mm) row = &t;
     ASSERT_NE(row, nullptr) << c.value_mm;
     EXPECT_EQ(std::signbit(c.tf_axial_change_pct), std::signbit(row->tf_pct)) << c.value_mm;
