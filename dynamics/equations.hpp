@@ -385,26 +385,25 @@ void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& l
   const auto add_force = [&](PointId at, const Vec3<T>& f) {
     add_force_at(model.point(at).body, point_position(model, k, at), f);
   };
-  for (const PointSpring& s : model.springs()) {
-    const Vec3<T> pa = point_position(model, k, s.a), pb = point_position(model, k, s.b);
+  // A straight element between two points pulling them together with tension(length, rate).
+  const auto add_tension = [&](PointId a, PointId b, const auto& tension_of) {
+    const Vec3<T> pa = point_position(model, k, a), pb = point_position(model, k, b);
     const Vec3<T> d = pb - pa;
     const T length = d.norm();
     const Vec3<T> e = d / length;
-    const T rate = e.dot(point_velocity(model, k, s.b) - point_velocity(model, k, s.a));
-    const T tension = forces::spring_tension(s.law, length, rate).tension;
-    add_force(s.a, tension * e);
-    add_force(s.b, -tension * e);
-  }
-  for (const PointLigament& s : model.ligaments()) {
-    const Vec3<T> pa = point_position(model, k, s.a), pb = point_position(model, k, s.b);
-    const Vec3<T> d = pb - pa;
-    const T length = d.norm();
-    const Vec3<T> e = d / length;
-    const T rate = e.dot(point_velocity(model, k, s.b) - point_velocity(model, k, s.a));
-    const T tension = forces::ligament_tension(s.law, length, rate).tension;
-    add_force(s.a, tension * e);
-    add_force(s.b, -tension * e);
-  }
+    const T rate = e.dot(point_velocity(model, k, b) - point_velocity(model, k, a));
+    const T tension = tension_of(length, rate);
+    add_force(a, tension * e);
+    add_force(b, -tension * e);
+  };
+  for (const PointSpring& s : model.springs())
+    add_tension(s.a, s.b, [&](const T& length, const T& rate) {
+      return forces::spring_tension(s.law, length, rate).tension;
+    });
+  for (const PointLigament& s : model.ligaments())
+    add_tension(s.a, s.b, [&](const T& length, const T& rate) {
+      return forces::ligament_tension(s.law, length, rate).tension;
+    });
   for (const KnownLoad& l : model.known_loads()) {
     Vec3<T> value = l.value(t).template cast<T>();
     if (l.in_body_axes) {
