@@ -33,11 +33,16 @@ class ForwardCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(folder_); }
 
-  // Runs the binary; returns its exit status, stderr in `errors`.
+  // Runs `jointload forward ARGUMENTS`; returns its exit status, stderr in `errors`.
   int run(const std::string& arguments, std::string& errors) {
+    return run_command("forward", arguments, errors);
+  }
+  // Runs `jointload SUBCOMMAND ARGUMENTS`; stdout goes to stdout.txt in the test's folder.
+  int run_command(const std::string& subcommand, const std::string& arguments,
+                  std::string& errors) {
     const fs::path err = folder_ / "stderr.txt";
-    const std::string command = std::string(JOINTLOAD_BINARY) + " forward " + arguments + " >" +
-                                (folder_ / "stdout.txt").string() + " 2>" + err.string();
+    const std::string command = std::string(JOINTLOAD_BINARY) + " " + subcommand + " " + arguments +
+                                " >" + (folder_ / "stdout.txt").string() + " 2>" + err.string();
     const int status = std::system(command.c_str());
     errors = slurp(err);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -149,13 +154,7 @@ namespace {
 class ForwardSensitivityCli : public ForwardCli {
  protected:
   int study(const std::string& arguments, std::string& errors) {
-    const fs::path err = folder_ / "stderr.txt";
-    const std::string command = std::string(JOINTLOAD_BINARY) + " study forward-sensitivity " +
-                                arguments + " >" + (folder_ / "stdout.txt").string() + " 2>" +
-                                err.string();
-    const int status = std::system(command.c_str());
-    errors = slurp(err);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return run_command("study forward-sensitivity", arguments, errors);
   }
 };
 
