@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (gcc,
-# -DJOINTLOAD_SANITIZE=ON, -O1 -g1, build in build-asan/): a sanitizer report aborts the test that
-# caused it, which fails, and so does the script.
-#   scripts/sanitize.sh            the input-boundary libraries' tests (what .ci/run runs)
-#   scripts/sanitize.sh all        the whole suite (longer than CI's time on 2 cores: .ci/run)
+# The test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (clang, build-san/,
+# scripts/configure-sanitizers.sh): a sanitizer report aborts the test that caused it, which
+# fails, and so does the script.
+#   scripts/sanitize.sh all        the whole suite (what .ci/run runs), and the fuzz harnesses
+#   scripts/sanitize.sh            the input-boundary libraries' tests only (quicker)
 #   scripts/sanitize.sh FOLDER...  the tests of these folders, e.g. scripts/sanitize.sh lowerlimb
 # The input boundary (CMakeLists.txt, JOINTLOAD_INPUT_BOUNDARY): common (CSV and YAML readers,
 # output paths), kinematics_input (registration tables, .sto/.mot, subjects, fitted kinematics,
@@ -12,23 +12,19 @@
 # Environment: JOBS (parallelism, default nproc); ASAN_OPTIONS, UBSAN_OPTIONS replace the defaults.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-launcher=()
-if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
-  -DJOINTLOAD_SANITIZE=ON -DJOINTLOAD_WERROR=ON -DJOINTLOAD_BUILD_BENCH=OFF "${launcher[@]}" \
-  >/dev/null
+scripts/configure-sanitizers.sh
 jobs="${JOBS:-$(nproc)}"
 if [ "$#" -eq 0 ]; then
-  cmake --build build-asan -j"$jobs" --target input_boundary_tests
-  select=(-L "$(cat build-asan/input_boundary_labels.txt)")
+  cmake --build build-san -j"$jobs" --target input_boundary_tests
+  select=(-L "$(cat build-san/input_boundary_labels.txt)")
 elif [ "$1" = all ]; then
-  cmake --build build-asan -j"$jobs"
+  cmake --build build-san -j"$jobs"
   select=(-E '^install_consumer$')  # the installed tree is checked by the ordinary build
 else
   targets=()
   for folder in "$@"; do targets+=("test_$folder"); done
   [[ " $* " == *" app "* ]] && targets+=(jointload)
-  cmake --build build-asan -j"$jobs" --target "${targets[@]}"
+  cmake --build build-san -j"$jobs" --target "${targets[@]}"
   select=(-L "^($(IFS='|'; echo "$*"))\$")
 fi
 
@@ -37,5 +33,5 @@ export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_stri
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # System libraries' process-lifetime allocations (fontconfig, libltdl under PLplot): scripts/lsan.supp.
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$(pwd)/scripts/lsan.supp:print_suppressions=0}"
-ctest --test-dir build-asan "${select[@]}" -j"$jobs" --output-on-failure
+ctest --test-dir build-san "${select[@]}" -j"$jobs" --output-on-failure
 echo "sanitize.sh: ${*:-input boundary}: clean under AddressSanitizer + UBSan"

@@ -1,74 +1,47 @@
 // `jointload forward3d` end to end (app/cmd_forward3d.cpp): files, columns, bad input.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+#include "common/table.hpp"
+#include "tests/app/cli_test_fixture.hpp"
+
+namespace jointload {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::string bundled_case() {
-  return slurp(fs::path(JOINTLOAD_SOURCE_DIR) / "data" / "forward3d" / "default_case.yaml");
+  return read_text_file(
+      (fs::path(JOINTLOAD_SOURCE_DIR) / "data" / "forward3d" / "default_case.yaml").string());
 }
 
-class Forward3dCli : public ::testing::Test {
+class Forward3dCli : public CliTest {
  protected:
-  fs::path folder_ = fs::temp_directory_path() /
-                     ("jointload_forward3d_cli_" +
-                      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  void SetUp() override {
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-
-  int run(const std::string& arguments, std::string& errors) {
-    const fs::path err = folder_ / "stderr.txt";
-    const std::string command = std::string(JOINTLOAD_BINARY) + " forward3d " + arguments + " >" +
-                                (folder_ / "stdout.txt").string() + " 2>" + err.string();
-    const int status = std::system(command.c_str());
-    errors = slurp(err);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
+  Forward3dCli() : CliTest("forward3d ") {}
   // A copy of the bundled case with `from` replaced by `to` (must occur).
   fs::path edited_case(const std::string& from, const std::string& to) {
     std::string text = bundled_case();
     const std::size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) text.replace(at, from.size(), to);
-    const fs::path path = folder_ / "case.yaml";
-    std::ofstream(path) << text;
-    return path;
+    return write("case.yaml", text);
   }
-  // Exit 1, one line naming `expected`, no output folder.
+  // The one-line error naming `expected`, and no output folder.
   void expect_refused(const std::string& arguments, const std::string& expected) {
-    std::string errors;
-    const fs::path out = folder_ / "out";
-    EXPECT_EQ(run(arguments + " -o " + out.string(), errors), 1) << errors;
-    EXPECT_EQ(std::count(errors.begin(), errors.end(), '\n'), 1) << errors;
-    EXPECT_NE(errors.find(expected), std::string::npos) << errors;
+    const fs::path out = dir_ / "out";
+    expect_one_line_error(arguments + " -o " + out.string(), expected);
     EXPECT_FALSE(fs::exists(out));
   }
+  std::string slurp(const fs::path& path) const { return read_text_file(path.string()); }
 };
 
 TEST_F(Forward3dCli, DefaultCaseWritesTablesFiguresAndReport) {
-  std::string errors;
-  const fs::path out = folder_ / "out";
-  ASSERT_EQ(run("-o " + out.string(), errors), 0) << errors;
+  const fs::path out = dir_ / "out";
+  const CommandResult r = run("-o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream csv(out / "forward3d.csv");
   std::string header, first;
   std::getline(csv, header);
@@ -92,14 +65,11 @@ TEST_F(Forward3dCli, DefaultCaseWritesTablesFiguresAndReport) {
 }
 
 TEST_F(Forward3dCli, OptionsOverrideTheCase) {
-  std::string errors;
-  const fs::path out = folder_ / "out";
-  ASSERT_EQ(run("-o " + out.string() +
-                    " --pulse sine --anterior 60 --varus 1 --duration 0.1 --dt 2e-4 "
-                    "--end-time 0.02 --no-plots",
-                errors),
-            0)
-      << errors;
+  const fs::path out = dir_ / "out";
+  const CommandResult r = run("-o " + out.string() +
+                              " --pulse sine --anterior 60 --varus 1 --duration 0.1 --dt 2e-4 "
+                              "--end-time 0.02 --no-plots");
+  ASSERT_EQ(r.status, 0) << r.err;
   const std::string report = slurp(out / "report.md");
   EXPECT_NE(report.find("sine, t0 = 0.1 s, anterior 60 N, varus 1 N m"), std::string::npos)
       << report;
@@ -127,3 +97,4 @@ TEST_F(Forward3dCli, NoContactPoseIsOneLineWithNoOutput) {
 }
 
 }  // namespace
+}  // namespace jointload
