@@ -41,12 +41,14 @@ void run(const InverseOptions& o) {
   options.audit = o.audit;
   options.frame = lowerlimb::load_frame_from_text(o.frame, "--frame");
   options.threads = 0;  // every core: one run, many frames
-  const lowerlimb::InverseRun result =
-      lowerlimb::run_inverse(loaded.subject, loaded.kinematics, options);
+  // The run goes into the study as it is (a 100,000-frame run holds tens of MB, not copied), and
+  // its loads table is read in place (lowerlimb::loads_view), not built row by row.
+  const studies::SampleStudy study{
+      loaded.subject, lowerlimb::run_inverse(loaded.subject, loaded.kinematics, options), 0.0};
+  const NumericTableView loads = lowerlimb::loads_view(study.run);
   // One line per kind of doubt; --strict makes the first an error (report/plausibility.hpp).
-  const NumericTable loads = result.result.table();
   require_finite(loads, "loads");  // before the warnings: an overflow is the one error line
-  std::vector<std::string> warnings = report::run_warnings(result.result, loads);
+  std::vector<std::string> warnings = report::run_warnings(study.run.result, loads);
   for (std::string& w :
        report::fitted_range_warnings(loads, loaded.kinematics.fitted_min_flexion_deg(),
                                      loaded.kinematics.fitted_max_flexion_deg()))
@@ -54,7 +56,6 @@ void run(const InverseOptions& o) {
   report::handle_warnings(warnings, o.strict, false, std::cerr);
   // The same writer as `jointload study sample`: loads.csv/.sto, summary.yaml, (audit), figures
   // with --plots, and report.md.
-  studies::SampleStudy study{loaded.subject, result, 0.0};
   studies::SampleOutputOptions output;
   output.plots = o.plots;
   output.figure = figure;
@@ -65,9 +66,9 @@ void run(const InverseOptions& o) {
   out.commit();
   if (o.quiet) return;
   // Lift-off is a result of the two-point split, not a failure: a note once the set is written.
-  for (const std::string& note : lowerlimb::lift_off_warnings(result.result, "flexion_deg"))
+  for (const std::string& note : lowerlimb::lift_off_warnings(study.run.result, "flexion_deg"))
     std::cerr << "jointload: note: " << note << '\n';
-  std::cout << "jointload inverse: " << loaded.subject.name << ", " << result.result.frames
+  std::cout << "jointload inverse: " << loaded.subject.name << ", " << study.run.result.frames
             << " frames -> " << o.output << '\n';
 }
 

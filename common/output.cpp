@@ -5,13 +5,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
+#include <condition_variable>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
 #include <streambuf>
 
@@ -132,22 +135,6 @@ void refuse_output_over_input(const std::filesystem::path& output,
                      "output file");
 }
 
-void NumericTable::add_row(std::vector<double> row) {
-  assert(row.size() == columns.size());
-  rows.push_back(std::move(row));
-}
-
-std::vector<double> NumericTable::column(const std::string& name) const {
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    if (columns[c] != name) continue;
-    std::vector<double> out;
-    out.reserve(rows.size());
-    for (const auto& row : rows) out.push_back(row[c]);
-    return out;
-  }
-  throw InputError("missing column '" + name + "'");  // the same error as Table::require_column
-}
-
 namespace {
 
 // The longest shortest-round-trip text of a double ("-2.2250738585072014e-308"), with room to
@@ -266,21 +253,26 @@ class TextBlock {
   std::size_t size_ = 0;
 };
 
-// Rows [first, last), numbers separated by `delimiter`, each row ending in a newline.
-void format_block(const NumericTable& table, std::size_t first, std::size_t last, char delimiter,
-                  TextBlock& block) {
-  std::size_t room = 1;
-  for (std::size_t r = first; r < last; ++r) room += table.rows[r].size() * (kMaxNumberChars + 1);
-  char* const start = block.reserve(room);
+// Rows [first, last) of `table`, numbers separated by `delimiter`, each row ending in a newline.
+// The view's two kinds get their own loop (no per-number test of which kind it is).
+void format_block(const NumericTableView& table, std::size_t first, std::size_t last,
+                  char delimiter, TextBlock& block) {
+  const std::size_t width = table.columns().size();
+  char* const start = block.reserve(1 + (last - first) * width * (kMaxNumberChars + 1));
   char* at = start;
-  for (std::size_t r = first; r < last; ++r) {
-    const std::vector<double>& row = table.rows[r];
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      if (c) *at++ = delimiter;
-      at = put_number(at, row[c]);
+  const auto format_rows = [&](const auto& value) {
+    for (std::size_t r = first; r < last; ++r) {
+      for (std::size_t c = 0; c < width; ++c) {
+        if (c) *at++ = delimiter;
+        at = put_number(at, value(r, c));
+      }
+      *at++ = '\n';
     }
-    *at++ = '\n';
-  }
+  };
+  if (const NumericTable* rows = table.table())
+    format_rows([rows](std::size_t r, std::size_t c) { return rows->rows[r][c]; });
+  else
+    format_rows([&table](std::size_t r, std::size_t c) { return table.value(r, c); });
   block.set_size(static_cast<std::size_t>(at - start));
 }
 
@@ -290,38 +282,54 @@ struct RowSink {
   char delimiter;
 };
 
-// The rows of `table` into every sink, the numbers formatted once. Work goes in rounds: a few
-// blocks of consecutive rows are formatted on every core (the first sink's text; the others get
-// a copy with their delimiter, as a number's text holds none), then each sink's worker writes
-// them in order. The buffers are reused from round to round, so a 100,000-frame table costs a
-// few megabytes of text at a time, not the file sizes. The bytes do not depend on the thread
-// count.
-void write_rows(const NumericTable& table, const std::vector<RowSink>& sinks) {
-  constexpr std::size_t kRowsPerBlock = 2048;
-  const std::size_t rows = table.rows.size();
+// The rows of `table` into every sink, the numbers formatted once, as a pipeline: each worker
+// (one per core) takes the next block of consecutive rows, formats it (the first sink's text; the
+// others get a copy with their delimiter, as a number's text holds none), then writes it to each
+// sink as soon as the block before it is in that sink. So one worker formats while another
+// writes, no core waits for a whole round, and the text in memory is a block per worker (blocks
+// are small enough to stay in cache between formatting and the kernel's copy). The bytes do not
+// depend on the thread count: every sink receives the blocks in order.
+void write_rows(const NumericTableView& table, const std::vector<RowSink>& sinks) {
+  constexpr std::size_t kRowsPerBlock = 256;
+  const std::size_t rows = table.row_count();
   const std::size_t blocks = (rows + kRowsPerBlock - 1) / kRowsPerBlock;
-  const std::size_t per_round = 2 * worker_count(0, blocks);
-  std::vector<std::vector<TextBlock>> text(per_round);
-  for (std::vector<TextBlock>& block : text) block.resize(sinks.size());
-  for (std::size_t round_first = 0; round_first < blocks; round_first += per_round) {
-    const std::size_t in_round = std::min(per_round, blocks - round_first);
-    parallel_for(in_round, 0, [&](std::size_t k) {
-      const std::size_t first = (round_first + k) * kRowsPerBlock;
-      std::vector<TextBlock>& block = text[k];
+  std::mutex mutex;
+  std::condition_variable block_written;
+  std::vector<std::size_t> blocks_in_sink(sinks.size(), 0);  // guarded by mutex
+  std::atomic<std::size_t> next_block{0};
+  const std::size_t block_room =
+      1 + std::min(rows, kRowsPerBlock) * table.columns().size() * (kMaxNumberChars + 1);
+  parallel_for(worker_count(0, blocks), 0, [&](std::size_t) {
+    // Allocated before taking a block: nothing below throws while another worker may be waiting
+    // for this worker's block.
+    std::vector<TextBlock> text(sinks.size());
+    for (TextBlock& t : text) t.reserve(block_room);
+    for (std::size_t k = next_block++; k < blocks; k = next_block++) {
+      const std::size_t first = k * kRowsPerBlock;
       format_block(table, first, std::min(rows, first + kRowsPerBlock), sinks[0].delimiter,
-                   block[0]);
+                   text[0]);
       for (std::size_t s = 1; s < sinks.size(); ++s) {
-        char* copy = block[s].reserve(block[0].size() + 1);
-        std::replace_copy(block[0].data(), block[0].data() + block[0].size(), copy,
+        char* copy = text[s].reserve(text[0].size() + 1);
+        std::replace_copy(text[0].data(), text[0].data() + text[0].size(), copy,
                           sinks[0].delimiter, sinks[s].delimiter);
-        block[s].set_size(block[0].size());
+        text[s].set_size(text[0].size());
       }
-    });
-    parallel_for(sinks.size(), static_cast<unsigned>(sinks.size()), [&](std::size_t s) {
-      for (std::size_t k = 0; k < in_round; ++k)
-        sinks[s].out->write(text[k][s].data(), static_cast<std::streamsize>(text[k][s].size()));
-    });
-  }
+      for (std::size_t s = 0; s < sinks.size(); ++s) {
+        {
+          std::unique_lock<std::mutex> lock(mutex);
+          block_written.wait(lock, [&] { return blocks_in_sink[s] == k; });
+        }
+        // Alone on this sink until blocks_in_sink[s] moves on (a failed write sets the stream's
+        // state, which the file's commit() reports).
+        sinks[s].out->write(text[s].data(), static_cast<std::streamsize>(text[s].size()));
+        {
+          const std::lock_guard<std::mutex> lock(mutex);
+          blocks_in_sink[s] = k + 1;
+        }
+        block_written.notify_all();
+      }
+    }
+  });
 }
 
 void write_header(std::ostream& out, const std::vector<std::string>& columns, char delimiter) {
@@ -334,35 +342,37 @@ void write_header(std::ostream& out, const std::vector<std::string>& columns, ch
   out.write(header.data(), static_cast<std::streamsize>(header.size()));
 }
 
-std::vector<std::string> storage_labels(const NumericTable& table, const std::string& time_column) {
-  std::vector<std::string> labels = table.columns;
+std::vector<std::string> storage_labels(const NumericTableView& table,
+                                        const std::string& time_column) {
+  std::vector<std::string> labels = table.columns();
   for (auto& column : labels) column = column == time_column ? "time" : storage_label(column);
   return labels;
 }
 
-void write_storage_header(std::ostream& out, const NumericTable& table, const std::string& name,
-                          bool in_degrees) {
-  out << storage_name_line(name) << "\nversion=1\nnRows=" << table.rows.size()
-      << "\nnColumns=" << table.columns.size() << "\ninDegrees=" << (in_degrees ? "yes" : "no")
+void write_storage_header(std::ostream& out, const NumericTableView& table,
+                          const std::string& name, bool in_degrees) {
+  out << storage_name_line(name) << "\nversion=1\nnRows=" << table.row_count()
+      << "\nnColumns=" << table.columns().size() << "\ninDegrees=" << (in_degrees ? "yes" : "no")
       << "\nendheader\n";
 }
 
 }  // namespace
 
-void require_finite(const NumericTable& table, const std::string& what,
+void require_finite(const NumericTableView& table, const std::string& what,
                     const std::vector<std::string>& nan_columns) {
-  std::vector<bool> may_be_nan(table.columns.size(), false);
-  for (std::size_t c = 0; c < table.columns.size(); ++c)
+  const std::vector<std::string>& columns = table.columns();
+  std::vector<bool> may_be_nan(columns.size(), false);
+  for (std::size_t c = 0; c < columns.size(); ++c)
     may_be_nan[c] =
-        std::find(nan_columns.begin(), nan_columns.end(), table.columns[c]) != nan_columns.end();
-  for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    const std::vector<double>& row = table.rows[r];
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      if (std::isfinite(row[c]) || (may_be_nan[c] && std::isnan(row[c]))) continue;
+        std::find(nan_columns.begin(), nan_columns.end(), columns[c]) != nan_columns.end();
+  for (std::size_t r = 0; r < table.row_count(); ++r) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const double value = table.value(r, c);
+      if (std::isfinite(value) || (may_be_nan[c] && std::isnan(value))) continue;
       std::string where = what + ": row " + std::to_string(r + 1);
-      if (c > 0 && std::isfinite(row[0]))
-        where += " (" + table.columns[0] + " = " + format_number(row[0]) + ")";
-      throw NumericalError(where + ", '" + table.columns[c] + "': " + non_finite_text(row[c]) +
+      if (c > 0 && std::isfinite(table.value(r, 0)))
+        where += " (" + columns[0] + " = " + format_number(table.value(r, 0)) + ")";
+      throw NumericalError(where + ", '" + columns[c] + "': " + non_finite_text(value) +
                            " is not finite");
     }
   }
@@ -373,14 +383,14 @@ void require_finite(double value, const std::string& what) {
     throw NumericalError(what + ": " + non_finite_text(value) + " is not finite");
 }
 
-void write_csv(const std::filesystem::path& path, const NumericTable& table) {
+void write_csv(const std::filesystem::path& path, const NumericTableView& table) {
   AtomicFile file(path);
-  write_header(file.stream(), table.columns, ',');
+  write_header(file.stream(), table.columns(), ',');
   write_rows(table, {{&file.stream(), ','}});
   file.commit();
 }
 
-void write_sto(const std::filesystem::path& path, const NumericTable& table,
+void write_sto(const std::filesystem::path& path, const NumericTableView& table,
                const std::string& name, const std::string& time_column, bool in_degrees) {
   AtomicFile file(path);
   write_storage_header(file.stream(), table, name, in_degrees);
@@ -390,13 +400,13 @@ void write_sto(const std::filesystem::path& path, const NumericTable& table,
 }
 
 void write_csv_and_sto(const std::filesystem::path& csv_path, const std::filesystem::path& sto_path,
-                       const NumericTable& table, const std::string& name,
+                       const NumericTableView& table, const std::string& name,
                        const std::string& time_column, bool in_degrees) {
   // The numbers are formatted once and both files written side by side; neither is in place
   // before both were written.
   AtomicFile csv(csv_path);
   AtomicFile sto(sto_path);
-  write_header(csv.stream(), table.columns, ',');
+  write_header(csv.stream(), table.columns(), ',');
   write_storage_header(sto.stream(), table, name, in_degrees);
   write_header(sto.stream(), storage_labels(table, time_column), '\t');
   write_rows(table, {{&csv.stream(), ','}, {&sto.stream(), '\t'}});

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/data_folder.hpp"  // data_dir(), used with the writers by most commands
+#include "common/numeric_table.hpp"
 
 namespace jointload {
 
@@ -41,16 +42,6 @@ class AtomicFile {
 void refuse_output_over_input(const std::filesystem::path& output,
                               const std::filesystem::path& input);
 
-// A rectangular table of numbers with named columns (units in the names: _deg, _mm, _N, _bw ...).
-struct NumericTable {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-
-  void add_row(std::vector<double> row);  // asserts the width
-  // Throws InputError "missing column 'name'" (as Table::require_column) when absent.
-  std::vector<double> column(const std::string& name) const;
-};
-
 std::string format_number(double value);
 // `value` with `digits` significant digits (printf %.*g; zero, also -0, as "0"): for messages,
 // captions and reports, never for result files (those keep format_number's full precision).
@@ -58,14 +49,14 @@ std::string format_significant(double value, int digits);
 // `value` with `decimals` decimals (printf %.*f), with a leading '+' when `sign` (report tables).
 std::string format_fixed(double value, int decimals, bool sign = false);
 
-void write_csv(const std::filesystem::path& path, const NumericTable& table);
+void write_csv(const std::filesystem::path& path, const NumericTableView& table);
 
 // Throws NumericalError at the first NaN or infinity in `table` outside `nan_columns` (columns
 // whose documentation says NaN means "not defined here"), naming `what`, the 1-based row, the first
 // column's value in that row (the time or angle it belongs to), the column (the quantity) and the
 // value: "loads: row 12 (t_s = 0.11), 'quadriceps_bw': inf is not finite". Writers of result files
 // call it before writing, so a non-finite number never reaches a file silently.
-void require_finite(const NumericTable& table, const std::string& what,
+void require_finite(const NumericTableView& table, const std::string& what,
                     const std::vector<std::string>& nan_columns = {});
 // Same for one named value ("fit: 'femur_pos_x_mm' coefficient 2: nan is not finite").
 void require_finite(double value, const std::string& what);
@@ -75,12 +66,12 @@ void require_finite(double value, const std::string& what);
 // or add a line to it: the name line has every control character (newline, tab, CR ...) replaced by
 // a space and is prefixed with "jointload " when it would read as a header key; column labels have
 // spaces and control characters replaced by underscores (OpenSim splits labels at blanks).
-void write_sto(const std::filesystem::path& path, const NumericTable& table,
+void write_sto(const std::filesystem::path& path, const NumericTableView& table,
                const std::string& name, const std::string& time_column, bool in_degrees);
 
 // write_csv and write_sto of the same table, its numbers formatted once.
 void write_csv_and_sto(const std::filesystem::path& csv_path, const std::filesystem::path& sto_path,
-                       const NumericTable& table, const std::string& name,
+                       const NumericTableView& table, const std::string& name,
                        const std::string& time_column, bool in_degrees);
 
 // Creates the folder (and parents); throws InputError naming it when that fails.

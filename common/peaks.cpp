@@ -13,19 +13,20 @@ std::size_t ColumnExtremes::peak_row() const {
   return std::abs(max) >= std::abs(min) ? max_row : min_row;
 }
 
-ColumnExtremes column_extremes(const NumericTable& table, const std::string& column,
+ColumnExtremes column_extremes(const NumericTableView& table, const std::string& column,
                                const std::function<bool(std::size_t row)>& keep) {
-  const auto it = std::find(table.columns.begin(), table.columns.end(), column);
-  if (it == table.columns.end()) {
+  const std::vector<std::string>& columns = table.columns();
+  const auto it = std::find(columns.begin(), columns.end(), column);
+  if (it == columns.end()) {
     std::string available;
-    for (const std::string& c : table.columns) available += (available.empty() ? "" : ", ") + c;
+    for (const std::string& c : columns) available += (available.empty() ? "" : ", ") + c;
     throw InputError("'" + column + "': no such column (columns: " + available + ")");
   }
-  const std::size_t c = static_cast<std::size_t>(it - table.columns.begin());
+  const std::size_t c = static_cast<std::size_t>(it - columns.begin());
   ColumnExtremes e;
-  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+  for (std::size_t r = 0; r < table.row_count(); ++r) {
     if (keep && !keep(r)) continue;
-    const double v = table.rows[r][c];
+    const double v = table.value(r, c);
     if (!e.found || v > e.max) e.max = v, e.max_row = r;
     if (!e.found || v < e.min) e.min = v, e.min_row = r;
     e.found = true;
@@ -33,13 +34,12 @@ ColumnExtremes column_extremes(const NumericTable& table, const std::string& col
   return e;
 }
 
-std::vector<ColumnExtremes> all_column_extremes(const NumericTable& table) {
-  std::vector<ColumnExtremes> extremes(table.columns.size());
-  for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    const std::vector<double>& row = table.rows[r];
+std::vector<ColumnExtremes> all_column_extremes(const NumericTableView& table) {
+  std::vector<ColumnExtremes> extremes(table.columns().size());
+  for (std::size_t r = 0; r < table.row_count(); ++r) {
     for (std::size_t c = 0; c < extremes.size(); ++c) {
       ColumnExtremes& e = extremes[c];
-      const double v = row[c];
+      const double v = table.value(r, c);
       if (!e.found || v > e.max) e.max = v, e.max_row = r;
       if (!e.found || v < e.min) e.min = v, e.min_row = r;
       e.found = true;

@@ -6,7 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "common/output.hpp"
+#include "common/numeric_table.hpp"
+#include "common/output.hpp"  // users format the peaks they find
 
 namespace jointload {
 
@@ -20,10 +21,10 @@ struct ColumnExtremes {
 };
 
 // Throws InputError naming the column and the available columns when it is absent.
-ColumnExtremes column_extremes(const NumericTable& table, const std::string& column,
+ColumnExtremes column_extremes(const NumericTableView& table, const std::string& column,
                                const std::function<bool(std::size_t row)>& keep = {});
 // Every column's extremes, in column order, in one pass over the rows (the same result as
 // column_extremes per column; a long table is read once, row by row).
-std::vector<ColumnExtremes> all_column_extremes(const NumericTable& table);
+std::vector<ColumnExtremes> all_column_extremes(const NumericTableView& table);
 
 }  // namespace jointload

@@ -29,6 +29,30 @@ InverseRun run_inverse(const InverseModel& model, const InverseRunOptions& optio
   return run;
 }
 
+NumericTableView loads_view(const InverseRun& run) {
+  // The layout of model::RunResult::table(); a normalised column divides by the body weight as
+  // that does, so every number is the same double.
+  const model::RunResult& result = run.result;
+  const std::vector<model::OutputColumn>& schema = result.schema.columns;
+  std::vector<std::string> columns;
+  std::vector<std::size_t> source;
+  std::vector<double> divisor;
+  for (std::size_t c = 0; c < schema.size(); ++c) {
+    columns.push_back(schema[c].name);
+    source.push_back(c);
+    divisor.push_back(1.0);
+  }
+  if (result.body_weight_N > 0.0)
+    for (std::size_t c = 0; c < schema.size(); ++c) {
+      if (schema[c].normalise == model::Normalisation::None) continue;
+      columns.push_back(schema[c].normalised_name());
+      source.push_back(c);
+      divisor.push_back(result.body_weight_N);
+    }
+  return NumericTableView(std::move(columns), result.values.data(), result.frames, schema.size(),
+                          std::move(source), std::move(divisor));
+}
+
 InverseRun run_inverse(const kin::Subject& subject, const kin::FittedKinematics& kinematics,
                        const InverseRunOptions& options) {
   return run_inverse(build_inverse_model(subject, kinematics, options.model_description), options);

@@ -14,6 +14,7 @@
 #include "kinematics_input/subject.hpp"
 #include "lowerlimb/inverse_model.hpp"
 #include "lowerlimb/load_frames.hpp"
+#include "common/numeric_table.hpp"
 #include "model/run_result.hpp"
 
 namespace jointload::lowerlimb {
@@ -34,6 +35,11 @@ struct InverseRun {
   double body_weight_N = 0.0;
   model::RunResult result;  // result.table() is the loads table (physical and normalised)
 };
+
+// The loads table of `run` (the columns and numbers of run.result.table(): physical columns, then
+// the normalised copies) read in place from run.result.values, without building it row by row: a
+// long run's table is checked, summarised and written from this view. `run` must outlive it.
+NumericTableView loads_view(const InverseRun& run);
 
 InverseRun run_inverse(const kin::Subject& subject, const kin::FittedKinematics& kinematics,
                        const InverseRunOptions& options);

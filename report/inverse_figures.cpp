@@ -12,18 +12,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool has_column(const NumericTable& loads, const std::string& name) {
-  return std::find(loads.columns.begin(), loads.columns.end(), name) != loads.columns.end();
+bool has_column(const NumericTableView& loads, const std::string& name) {
+  const std::vector<std::string>& columns = loads.columns();
+  return std::find(columns.begin(), columns.end(), name) != columns.end();
 }
 
-std::size_t required_index(const NumericTable& loads, const std::string& name) {
-  const auto it = std::find(loads.columns.begin(), loads.columns.end(), name);
-  if (it == loads.columns.end())
+std::size_t required_index(const NumericTableView& loads, const std::string& name) {
+  const std::vector<std::string>& columns = loads.columns();
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  if (it == columns.end())
     throw std::invalid_argument("inverse loads table: missing column '" + name + "'");
-  return static_cast<std::size_t>(it - loads.columns.begin());
+  return static_cast<std::size_t>(it - columns.begin());
 }
 
-std::vector<double> required_column(const NumericTable& loads, const std::string& name) {
+std::vector<double> required_column(const NumericTableView& loads, const std::string& name) {
   required_index(loads, name);
   return loads.column(name);
 }
@@ -34,9 +36,9 @@ bool ends_with(const std::string& text, const std::string& suffix) {
 }
 
 // Ligament bundle names of the table, from its "<bundle>_strain" columns, in table order.
-std::vector<std::string> bundles(const NumericTable& loads) {
+std::vector<std::string> bundles(const NumericTableView& loads) {
   std::vector<std::string> out;
-  for (const std::string& c : loads.columns)
+  for (const std::string& c : loads.columns())
     if (ends_with(c, "_strain")) out.push_back(c.substr(0, c.size() - 7));
   return out;
 }
@@ -57,7 +59,7 @@ struct Curve {
 };
 
 // A figure of the curves versus flexion (left panel) and versus time (right panel).
-plot::LineFigure flexion_and_time_figure(const NumericTable& loads, const std::string& title,
+plot::LineFigure flexion_and_time_figure(const NumericTableView& loads, const std::string& title,
                                          const std::string& y_label, const std::string& caption,
                                          const std::vector<Curve>& curves) {
   const std::vector<double> flexion = required_column(loads, "flexion_deg");
@@ -85,18 +87,19 @@ plot::LineFigure flexion_and_time_figure(const NumericTable& loads, const std::s
 // panel then spans only the flexion where some bundle carries force (with a quarter of it again
 // as margin, at least 10 deg), so the curves are not squeezed against the axis, and the caption
 // says so. The time panel keeps the whole run.
-plot::LineFigure ligament_force_figure(const NumericTable& loads, const std::string& title,
+plot::LineFigure ligament_force_figure(const NumericTableView& loads, const std::string& title,
                                        const std::string& y_label, std::string caption,
                                        const std::vector<Curve>& curves) {
   const std::size_t flexion = required_index(loads, "flexion_deg");
   std::vector<std::size_t> columns;
   for (const Curve& c : curves) columns.push_back(required_index(loads, c.column));
   double low = INFINITY, high = -INFINITY, taut_high = -INFINITY;
-  for (const std::vector<double>& row : loads.rows) {
-    low = std::min(low, row[flexion]);
-    high = std::max(high, row[flexion]);
+  for (std::size_t r = 0; r < loads.row_count(); ++r) {
+    const double flexion_deg = loads.value(r, flexion);
+    low = std::min(low, flexion_deg);
+    high = std::max(high, flexion_deg);
     for (const std::size_t c : columns)
-      if (row[c] != 0.0) taut_high = std::max(taut_high, row[flexion]);
+      if (loads.value(r, c) != 0.0) taut_high = std::max(taut_high, flexion_deg);
   }
   constexpr double kMinSpanDeg = 10.0;
   const bool zoom = taut_high >= low && high > low && taut_high - low < 0.5 * (high - low);
@@ -116,13 +119,13 @@ struct Peak {
 };
 
 // Read in place (a long run's columns are not copied for one number).
-Peak peak_of(const NumericTable& loads, const std::string& column) {
+Peak peak_of(const NumericTableView& loads, const std::string& column) {
   const std::size_t y = required_index(loads, column);
   const std::size_t flexion = required_index(loads, "flexion_deg");
   Peak p;
-  for (std::size_t i = 0; i < loads.rows.size(); ++i) {
-    const std::vector<double>& row = loads.rows[i];
-    if (i == 0 || std::abs(row[y]) > std::abs(p.value)) p = {row[y], row[flexion]};
+  for (std::size_t i = 0; i < loads.row_count(); ++i) {
+    const double value = loads.value(i, y);
+    if (i == 0 || std::abs(value) > std::abs(p.value)) p = {value, loads.value(i, flexion)};
   }
   return p;
 }
@@ -133,17 +136,17 @@ std::string at_flexion(double flexion_deg) {
 
 }  // namespace
 
-double first_sign_change_flexion(const NumericTable& loads, const std::string& column) {
+double first_sign_change_flexion(const NumericTableView& loads, const std::string& column) {
   const std::size_t c = required_index(loads, column);
   const std::size_t f = required_index(loads, "flexion_deg");
-  const std::size_t n = loads.rows.size();
+  const std::size_t n = loads.row_count();
   std::size_t last_nonzero = n;
   for (std::size_t i = 0; i < n; ++i) {
-    const double y = loads.rows[i][c];
+    const double y = loads.value(i, c);
     if (y == 0.0) continue;
-    if (last_nonzero < n && (y > 0.0) != (loads.rows[last_nonzero][c] > 0.0)) {
-      const double a = loads.rows[last_nonzero][c], b = y;
-      const double flexion_a = loads.rows[last_nonzero][f], flexion_b = loads.rows[i][f];
+    if (last_nonzero < n && (y > 0.0) != (loads.value(last_nonzero, c) > 0.0)) {
+      const double a = loads.value(last_nonzero, c), b = y;
+      const double flexion_a = loads.value(last_nonzero, f), flexion_b = loads.value(i, f);
       return flexion_a + (flexion_b - flexion_a) * a / (a - b);
     }
     last_nonzero = i;
@@ -151,7 +154,7 @@ double first_sign_change_flexion(const NumericTable& loads, const std::string& c
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-std::vector<plot::WrittenFigure> write_inverse_figures(const NumericTable& loads,
+std::vector<plot::WrittenFigure> write_inverse_figures(const NumericTableView& loads,
                                                        const fs::path& folder,
                                                        const plot::FigureOptions& options) {
   ensure_directory(folder);
@@ -168,8 +171,7 @@ std::vector<plot::WrittenFigure> write_inverse_figures(const NumericTable& loads
            {"F_{TF-2} (axial)", "tf_axial_bw"},
            {"F_{TF-3} (ML)", "tf_ml_bw"}}),
       "fig3_4_tf_forces");
-  if (std::find(loads.columns.begin(), loads.columns.end(), "tf_medial_bw") !=
-      loads.columns.end()) {
+  if (has_column(loads, "tf_medial_bw")) {
     const std::vector<double> code = required_column(loads, "tf_lift_off");
     const long lifted = std::count_if(code.begin(), code.end(), [](double c) { return c != 0.0; });
     add(flexion_and_time_figure(
@@ -266,7 +268,7 @@ std::vector<plot::WrittenFigure> write_inverse_figures(const NumericTable& loads
   return written;
 }
 
-void add_inverse_key_numbers(RunReport& report, const NumericTable& loads, bool thesis) {
+void add_inverse_key_numbers(RunReport& report, const NumericTableView& loads, bool thesis) {
   const References outten = References::load("outten2005");
   const auto ref = [&](const std::string& path) {
     return thesis && outten.has(path) ? outten.text(path) : std::string();

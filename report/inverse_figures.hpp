@@ -28,15 +28,15 @@ namespace jointload::report {
 // The figure set above from an inverse loads table (lowerlimb/inverse_run.hpp columns). Figures
 // whose columns are all absent (no cruciates) are left out. Throws std::invalid_argument when
 // t, flexion_deg or a core load column is missing.
-std::vector<plot::WrittenFigure> write_inverse_figures(const NumericTable& loads,
+std::vector<plot::WrittenFigure> write_inverse_figures(const NumericTableView& loads,
                                                        const std::filesystem::path& folder,
                                                        const plot::FigureOptions& options = {});
 
 // Peaks and sign changes the thesis reports for its sample subject (3.1), added to `report`.
 // With `thesis_reference` each number carries Outten's value as its reference.
-void add_inverse_key_numbers(RunReport& report, const NumericTable& loads, bool thesis_reference);
+void add_inverse_key_numbers(RunReport& report, const NumericTableView& loads, bool thesis_reference);
 
 // Flexion (deg) at the first sign change of `column` (linear interpolation between frames);
 // NaN when the column never changes sign (zeros do not count as a change).
-double first_sign_change_flexion(const NumericTable& loads, const std::string& column);
+double first_sign_change_flexion(const NumericTableView& loads, const std::string& column);
 }  // namespace jointload::report

@@ -25,7 +25,7 @@ void write_inverse_outputs(const lowerlimb::InverseRun& run, const kin::Subject&
 }
 
 void write_inverse_outputs(const lowerlimb::InverseRun& run, const kin::Subject& subject,
-                           const NumericTable& loads, const std::filesystem::path& folder) {
+                           const NumericTableView& loads, const std::filesystem::path& folder) {
   RunOutputInfo info;
   info.heading =
       "jointload inverse: peak of every loads.csv column (signs: lowerlimb/conventions.hpp)";

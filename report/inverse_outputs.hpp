@@ -21,6 +21,6 @@ void write_inverse_outputs(const lowerlimb::InverseRun& run, const kin::Subject&
                            const std::filesystem::path& folder);
 // The same with `loads` = run.result.table() already made by the caller.
 void write_inverse_outputs(const lowerlimb::InverseRun& run, const kin::Subject& subject,
-                           const NumericTable& loads, const std::filesystem::path& folder);
+                           const NumericTableView& loads, const std::filesystem::path& folder);
 
 }  // namespace jointload::report

@@ -15,16 +15,16 @@ bool ends_with(const std::string& text, const std::string& tail) {
 }
 
 // "row 12 (t = 0.11)": the first column names the frame.
-std::string frame_text(const NumericTable& table, std::size_t row) {
+std::string frame_text(const NumericTableView& table, std::size_t row) {
   std::string text = "row " + std::to_string(row + 1);
-  if (!table.columns.empty() && std::isfinite(table.rows[row][0]))
-    text += " (" + table.columns[0] + " = " + format_number(table.rows[row][0]) + ")";
+  if (!table.columns().empty() && std::isfinite(table.value(row, 0)))
+    text += " (" + table.columns()[0] + " = " + format_number(table.value(row, 0)) + ")";
   return text;
 }
 
 }  // namespace
 
-std::vector<std::string> run_warnings(const model::RunResult& run, const NumericTable& loads,
+std::vector<std::string> run_warnings(const model::RunResult& run, const NumericTableView& loads,
                                       const PlausibilityLimits& limits) {
   std::vector<std::string> out;
   if (!run.warnings.empty())
@@ -35,14 +35,14 @@ std::vector<std::string> run_warnings(const model::RunResult& run, const Numeric
         "; the loads there are sensitive to every input); first: " + run.warnings.front());
   std::string loads_text;
   int listed = 0, more = 0;
-  for (std::size_t c = 0; c < loads.columns.size(); ++c) {
-    const std::string& name = loads.columns[c];
+  for (std::size_t c = 0; c < loads.columns().size(); ++c) {
+    const std::string& name = loads.columns()[c];
     if (!ends_with(name, "_bw") && !ends_with(name, "_bwm")) continue;
     std::size_t worst = 0;
     double largest = 0.0;
-    for (std::size_t r = 0; r < loads.rows.size(); ++r)
-      if (std::abs(loads.rows[r][c]) > largest) {
-        largest = std::abs(loads.rows[r][c]);
+    for (std::size_t r = 0; r < loads.row_count(); ++r)
+      if (std::abs(loads.value(r, c)) > largest) {
+        largest = std::abs(loads.value(r, c));
         worst = r;
       }
     if (!(largest > limits.max_load_bw)) continue;
@@ -51,7 +51,7 @@ std::vector<std::string> run_warnings(const model::RunResult& run, const Numeric
       continue;
     }
     loads_text += std::string(listed++ ? ", " : "") + "'" + name + "' " +
-                  format_number(loads.rows[worst][c]) + " at " + frame_text(loads, worst);
+                  format_number(loads.value(worst, c)) + " at " + frame_text(loads, worst);
   }
   if (listed > 0)
     out.push_back("implausible loads beyond " + format_number(limits.max_load_bw) +
@@ -60,17 +60,18 @@ std::vector<std::string> run_warnings(const model::RunResult& run, const Numeric
   return out;
 }
 
-std::vector<std::string> fitted_range_warnings(const NumericTable& loads, double fitted_min_deg,
+std::vector<std::string> fitted_range_warnings(const NumericTableView& loads, double fitted_min_deg,
                                                double fitted_max_deg) {
   if (!(fitted_min_deg < fitted_max_deg)) return {};
-  const auto column = std::find(loads.columns.begin(), loads.columns.end(), "flexion_deg");
-  if (column == loads.columns.end()) return {};
-  const std::size_t c = static_cast<std::size_t>(column - loads.columns.begin());
+  const std::vector<std::string>& columns = loads.columns();
+  const auto column = std::find(columns.begin(), columns.end(), "flexion_deg");
+  if (column == columns.end()) return {};
+  const std::size_t c = static_cast<std::size_t>(column - columns.begin());
   constexpr double kSlackDeg = 1e-6;  // the fit's end points themselves are inside
   std::size_t outside = 0, first = 0;
   double low = fitted_min_deg, high = fitted_max_deg;
-  for (std::size_t r = 0; r < loads.rows.size(); ++r) {
-    const double flexion = loads.rows[r][c];
+  for (std::size_t r = 0; r < loads.row_count(); ++r) {
+    const double flexion = loads.value(r, c);
     if (flexion >= fitted_min_deg - kSlackDeg && flexion <= fitted_max_deg + kSlackDeg) continue;
     if (outside++ == 0) first = r;
     low = std::min(low, flexion);
@@ -78,7 +79,7 @@ std::vector<std::string> fitted_range_warnings(const NumericTable& loads, double
   }
   if (outside == 0) return {};
   return {
-      std::to_string(outside) + " of " + std::to_string(loads.rows.size()) +
+      std::to_string(outside) + " of " + std::to_string(loads.row_count()) +
       " frames have flexion outside the fitted range " + format_number(fitted_min_deg) + ".." +
       format_number(fitted_max_deg) + " deg (reaching " +
       format_number(low < fitted_min_deg ? low : high) +

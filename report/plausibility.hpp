@@ -29,12 +29,12 @@ struct PlausibilityLimits {
 
 // Ill-conditioned frames (model::RunResult::warnings, one per frame) in one line, and every *_bw
 // / *_bwm column whose magnitude exceeds the limit in one line.
-std::vector<std::string> run_warnings(const model::RunResult& run, const NumericTable& loads,
+std::vector<std::string> run_warnings(const model::RunResult& run, const NumericTableView& loads,
                                       const PlausibilityLimits& limits = {});
 
 // Frames whose flexion_deg lies outside [fitted_min_deg, fitted_max_deg] (the registered range the
 // polynomials were fitted over): one line. Nothing when the range is unknown (min >= max).
-std::vector<std::string> fitted_range_warnings(const NumericTable& loads, double fitted_min_deg,
+std::vector<std::string> fitted_range_warnings(const NumericTableView& loads, double fitted_min_deg,
                                                double fitted_max_deg);
 
 // A forward run's energy drift above the limit.

@@ -41,7 +41,7 @@ void write_run_outputs(const model::RunResult& result, const RunOutputInfo& info
   write_run_outputs(result, result.table(), info, folder);
 }
 
-void write_run_outputs(const model::RunResult& result, const NumericTable& loads,
+void write_run_outputs(const model::RunResult& result, const NumericTableView& loads,
                        const RunOutputInfo& info, const std::filesystem::path& folder) {
   // No result file holds a non-finite number: an overflow is an error naming frame and quantity.
   require_finite(loads, "loads");
@@ -84,8 +84,8 @@ void write_run_outputs(const model::RunResult& result, const NumericTable& loads
   y.end_map();
   y.key("peaks").begin_map();
   const std::vector<ColumnExtremes> extremes = all_column_extremes(loads);
-  for (std::size_t c = 0; c < loads.columns.size(); ++c) {
-    const std::string& name = loads.columns[c];
+  for (std::size_t c = 0; c < loads.columns().size(); ++c) {
+    const std::string& name = loads.columns()[c];
     if (std::find(info.located_by.begin(), info.located_by.end(), name) != info.located_by.end())
       continue;
     const ColumnExtremes& e = extremes[c];

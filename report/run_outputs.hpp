@@ -30,7 +30,7 @@ void write_run_outputs(const model::RunResult& result, const RunOutputInfo& info
                        const std::filesystem::path& folder);
 // The same with `loads` = result.table() already made by the caller (a long run's table is
 // large: it is built once per run).
-void write_run_outputs(const model::RunResult& result, const NumericTable& loads,
+void write_run_outputs(const model::RunResult& result, const NumericTableView& loads,
                        const RunOutputInfo& info, const std::filesystem::path& folder);
 
 }  // namespace jointload::report

@@ -39,7 +39,7 @@ void write_sample_outputs(const SampleStudy& study, OutputFolder& out,
   write_sample_outputs(study, study.run.result.table(), out, options);
 }
 
-void write_sample_outputs(const SampleStudy& study, const NumericTable& loads, OutputFolder& out,
+void write_sample_outputs(const SampleStudy& study, const NumericTableView& loads, OutputFolder& out,
                           const SampleOutputOptions& options) {
   const std::vector<std::string> inputs = report::subject_input_files(study.subject);
   for (const std::string& file : inputs) out.protect_input(file);
@@ -52,7 +52,7 @@ void write_sample_outputs(const SampleStudy& study, const NumericTable& loads, O
   run_report.add_parameter("body weight", format_number(study.subject.body_weight_N) + " N");
   run_report.add_parameter("maximum flexion",
                            format_number(study.subject.max_flexion_deg) + " deg");
-  run_report.add_parameter("frames", std::to_string(loads.rows.size()));
+  run_report.add_parameter("frames", std::to_string(loads.row_count()));
   if (!study.subject.provenance.empty())
     run_report.add_note("Provenance: " + study.subject.provenance);
   report::add_inverse_key_numbers(run_report, loads, options.thesis_reference);
