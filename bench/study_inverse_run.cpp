@@ -1,16 +1,21 @@
 // A long inverse run as `jointload inverse -o DIR --frames N` does it (app/cmd_inverse.cpp), split
 // into its parts: the solve (lowerlimb::run_inverse over N frames of the bundled sample normal
 // subject) and the output set (loads.csv, loads.sto, summary.yaml, report.md; full precision).
-// Issue 16's target: 100,000 frames in under 0.6 s wall. BM_InverseOutputs is the whole writer
-// from a solved run (it builds the loads table itself, as `study sample` does). The wall time of
-// the whole command, with process start and subject loading, is measured with `time jointload
-// inverse ...` (README, Speed). Run: build/bench/bench_study_inverse_run --benchmark_repetitions=5
+// Issue 16's target: 100,000 frames in under 0.6 s wall. BM_InverseCommand is the command's work
+// after start-up (load the subject, solve, check, warn, write the set into a staging folder and
+// move it into place); BM_InverseOutputs is the writer alone from a solved run, reading the loads
+// in place (lowerlimb::loads_view) as the command does; BM_InverseLoadsTable is the row-by-row
+// table the writer no longer builds. Real time throughout (the work runs on every core). The wall
+// time of the whole process is measured with `time jointload inverse ...` (README, Speed).
+// Run: build/bench/bench_study_inverse_run --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
 #include "common/output.hpp"
+#include "common/output_folder.hpp"
 #include "lowerlimb/inverse_run.hpp"
+#include "report/plausibility.hpp"
 #include "studies/sample_study.hpp"
 
 namespace {
@@ -66,11 +71,40 @@ void BM_InverseOutputs(benchmark::State& state) {
   studies::SampleOutputOptions output;
   output.plots = false;
   output.command = "jointload inverse";
-  for (auto _ : state) studies::write_sample_outputs(study, bench_folder(), output);
+  for (auto _ : state) {
+    OutputFolder out(bench_folder());
+    studies::write_sample_outputs(study, lowerlimb::loads_view(study.run), out, output);
+    out.commit();
+  }
   state.SetItemsProcessed(state.iterations() * state.range(0));
   std::filesystem::remove_all(bench_folder());
 }
 BENCHMARK(BM_InverseOutputs)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// `jointload inverse -o DIR --frames N -q` (app/cmd_inverse.cpp) without the process start.
+void BM_InverseCommand(benchmark::State& state) {
+  studies::SampleOutputOptions output;
+  output.plots = false;
+  output.command = "jointload inverse";
+  for (auto _ : state) {
+    OutputFolder out(bench_folder());
+    const lowerlimb::LoadedSubject loaded =
+        lowerlimb::load_subject(lowerlimb::default_subject_path(), "");
+    lowerlimb::InverseRunOptions options;
+    options.frames = static_cast<int>(state.range(0));
+    options.threads = 0;
+    const studies::SampleStudy study{
+        loaded.subject, lowerlimb::run_inverse(loaded.subject, loaded.kinematics, options), 0.0};
+    const NumericTableView loads = lowerlimb::loads_view(study.run);
+    require_finite(loads, "loads");
+    output.warnings = report::run_warnings(study.run.result, loads);
+    studies::write_sample_outputs(study, loads, out, output);
+    out.commit();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  std::filesystem::remove_all(bench_folder());
+}
+BENCHMARK(BM_InverseCommand)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

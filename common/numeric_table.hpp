@@ -34,7 +34,9 @@ class NumericTableView {
   NumericTableView(std::vector<std::string> columns, const double* values, std::size_t rows,
                    std::size_t width, std::vector<std::size_t> source, std::vector<double> divisor);
 
-  const std::vector<std::string>& columns() const { return table_ ? table_->columns : own_columns_; }
+  const std::vector<std::string>& columns() const {
+    return table_ ? table_->columns : own_columns_;
+  }
   std::size_t row_count() const { return rows_; }
   double value(std::size_t row, std::size_t column) const {
     return table_ ? table_->rows[row][column]

@@ -10,8 +10,8 @@
 #include <cctype>
 #include <cerrno>
 #include <charconv>
-#include <condition_variable>
 #include <cmath>
+#include <condition_variable>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
@@ -289,7 +289,8 @@ struct RowSink {
 // writes, no core waits for a whole round, and the text in memory is a block per worker (blocks
 // are small enough to stay in cache between formatting and the kernel's copy). The bytes do not
 // depend on the thread count: every sink receives the blocks in order.
-void write_rows(const NumericTableView& table, const std::vector<RowSink>& sinks) {
+void write_rows(const NumericTableView& table, const std::vector<RowSink>& sinks,
+                unsigned threads) {
   constexpr std::size_t kRowsPerBlock = 256;
   const std::size_t rows = table.row_count();
   const std::size_t blocks = (rows + kRowsPerBlock - 1) / kRowsPerBlock;
@@ -299,7 +300,8 @@ void write_rows(const NumericTableView& table, const std::vector<RowSink>& sinks
   std::atomic<std::size_t> next_block{0};
   const std::size_t block_room =
       1 + std::min(rows, kRowsPerBlock) * table.columns().size() * (kMaxNumberChars + 1);
-  parallel_for(worker_count(0, blocks), 0, [&](std::size_t) {
+  const unsigned workers = worker_count(threads, blocks);
+  parallel_for(workers, workers, [&](std::size_t) {
     // Allocated before taking a block: nothing below throws while another worker may be waiting
     // for this worker's block.
     std::vector<TextBlock> text(sinks.size());
@@ -310,8 +312,8 @@ void write_rows(const NumericTableView& table, const std::vector<RowSink>& sinks
                    text[0]);
       for (std::size_t s = 1; s < sinks.size(); ++s) {
         char* copy = text[s].reserve(text[0].size() + 1);
-        std::replace_copy(text[0].data(), text[0].data() + text[0].size(), copy,
-                          sinks[0].delimiter, sinks[s].delimiter);
+        std::replace_copy(text[0].data(), text[0].data() + text[0].size(), copy, sinks[0].delimiter,
+                          sinks[s].delimiter);
         text[s].set_size(text[0].size());
       }
       for (std::size_t s = 0; s < sinks.size(); ++s) {
@@ -349,8 +351,8 @@ std::vector<std::string> storage_labels(const NumericTableView& table,
   return labels;
 }
 
-void write_storage_header(std::ostream& out, const NumericTableView& table,
-                          const std::string& name, bool in_degrees) {
+void write_storage_header(std::ostream& out, const NumericTableView& table, const std::string& name,
+                          bool in_degrees) {
   out << storage_name_line(name) << "\nversion=1\nnRows=" << table.row_count()
       << "\nnColumns=" << table.columns().size() << "\ninDegrees=" << (in_degrees ? "yes" : "no")
       << "\nendheader\n";
@@ -365,17 +367,23 @@ void require_finite(const NumericTableView& table, const std::string& what,
   for (std::size_t c = 0; c < columns.size(); ++c)
     may_be_nan[c] =
         std::find(nan_columns.begin(), nan_columns.end(), columns[c]) != nan_columns.end();
-  for (std::size_t r = 0; r < table.row_count(); ++r) {
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      const double value = table.value(r, c);
-      if (std::isfinite(value) || (may_be_nan[c] && std::isnan(value))) continue;
-      std::string where = what + ": row " + std::to_string(r + 1);
-      if (c > 0 && std::isfinite(table.value(r, 0)))
-        where += " (" + columns[0] + " = " + format_number(table.value(r, 0)) + ")";
-      throw NumericalError(where + ", '" + columns[c] + "': " + non_finite_text(value) +
-                           " is not finite");
+  // Blocks of rows on every core; parallel_for rethrows the lowest failing block's error and a
+  // block stops at its first bad number, so the error names the first one, as a serial scan would.
+  constexpr std::size_t kRowsPerBlock = 4096;
+  const std::size_t rows = table.row_count();
+  parallel_for((rows + kRowsPerBlock - 1) / kRowsPerBlock, 0, [&](std::size_t b) {
+    for (std::size_t r = b * kRowsPerBlock; r < std::min(rows, (b + 1) * kRowsPerBlock); ++r) {
+      for (std::size_t c = 0; c < columns.size(); ++c) {
+        const double value = table.value(r, c);
+        if (std::isfinite(value) || (may_be_nan[c] && std::isnan(value))) continue;
+        std::string where = what + ": row " + std::to_string(r + 1);
+        if (c > 0 && std::isfinite(table.value(r, 0)))
+          where += " (" + columns[0] + " = " + format_number(table.value(r, 0)) + ")";
+        throw NumericalError(where + ", '" + columns[c] + "': " + non_finite_text(value) +
+                             " is not finite");
+      }
     }
-  }
+  });
 }
 
 void require_finite(double value, const std::string& what) {
@@ -383,10 +391,10 @@ void require_finite(double value, const std::string& what) {
     throw NumericalError(what + ": " + non_finite_text(value) + " is not finite");
 }
 
-void write_csv(const std::filesystem::path& path, const NumericTableView& table) {
+void write_csv(const std::filesystem::path& path, const NumericTableView& table, unsigned threads) {
   AtomicFile file(path);
   write_header(file.stream(), table.columns(), ',');
-  write_rows(table, {{&file.stream(), ','}});
+  write_rows(table, {{&file.stream(), ','}}, threads);
   file.commit();
 }
 
@@ -395,13 +403,13 @@ void write_sto(const std::filesystem::path& path, const NumericTableView& table,
   AtomicFile file(path);
   write_storage_header(file.stream(), table, name, in_degrees);
   write_header(file.stream(), storage_labels(table, time_column), '\t');
-  write_rows(table, {{&file.stream(), '\t'}});
+  write_rows(table, {{&file.stream(), '\t'}}, 0);
   file.commit();
 }
 
 void write_csv_and_sto(const std::filesystem::path& csv_path, const std::filesystem::path& sto_path,
                        const NumericTableView& table, const std::string& name,
-                       const std::string& time_column, bool in_degrees) {
+                       const std::string& time_column, bool in_degrees, unsigned threads) {
   // The numbers are formatted once and both files written side by side; neither is in place
   // before both were written.
   AtomicFile csv(csv_path);
@@ -409,7 +417,7 @@ void write_csv_and_sto(const std::filesystem::path& csv_path, const std::filesys
   write_header(csv.stream(), table.columns(), ',');
   write_storage_header(sto.stream(), table, name, in_degrees);
   write_header(sto.stream(), storage_labels(table, time_column), '\t');
-  write_rows(table, {{&csv.stream(), ','}, {&sto.stream(), '\t'}});
+  write_rows(table, {{&csv.stream(), ','}, {&sto.stream(), '\t'}}, threads);
   csv.commit();
   sto.commit();
 }

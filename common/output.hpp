@@ -49,7 +49,9 @@ std::string format_significant(double value, int digits);
 // `value` with `decimals` decimals (printf %.*f), with a leading '+' when `sign` (report tables).
 std::string format_fixed(double value, int decimals, bool sign = false);
 
-void write_csv(const std::filesystem::path& path, const NumericTableView& table);
+// `threads` format and write the rows (0: every core); the bytes are the same for any count.
+void write_csv(const std::filesystem::path& path, const NumericTableView& table,
+               unsigned threads = 0);
 
 // Throws NumericalError at the first NaN or infinity in `table` outside `nan_columns` (columns
 // whose documentation says NaN means "not defined here"), naming `what`, the 1-based row, the first
@@ -72,7 +74,7 @@ void write_sto(const std::filesystem::path& path, const NumericTableView& table,
 // write_csv and write_sto of the same table, its numbers formatted once.
 void write_csv_and_sto(const std::filesystem::path& csv_path, const std::filesystem::path& sto_path,
                        const NumericTableView& table, const std::string& name,
-                       const std::string& time_column, bool in_degrees);
+                       const std::string& time_column, bool in_degrees, unsigned threads = 0);
 
 // Creates the folder (and parents); throws InputError naming it when that fails.
 void ensure_directory(const std::filesystem::path& folder);

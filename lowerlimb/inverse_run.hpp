@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "common/numeric_table.hpp"
 #include "kinematics_input/fitted_kinematics.hpp"
 #include "kinematics_input/subject.hpp"
 #include "lowerlimb/inverse_model.hpp"
 #include "lowerlimb/load_frames.hpp"
-#include "common/numeric_table.hpp"
 #include "model/run_result.hpp"
 
 namespace jointload::lowerlimb {

@@ -34,7 +34,8 @@ std::vector<plot::WrittenFigure> write_inverse_figures(const NumericTableView& l
 
 // Peaks and sign changes the thesis reports for its sample subject (3.1), added to `report`.
 // With `thesis_reference` each number carries Outten's value as its reference.
-void add_inverse_key_numbers(RunReport& report, const NumericTableView& loads, bool thesis_reference);
+void add_inverse_key_numbers(RunReport& report, const NumericTableView& loads,
+                             bool thesis_reference);
 
 // Flexion (deg) at the first sign change of `column` (linear interpolation between frames);
 // NaN when the column never changes sign (zeros do not count as a change).

@@ -39,8 +39,8 @@ void write_sample_outputs(const SampleStudy& study, OutputFolder& out,
   write_sample_outputs(study, study.run.result.table(), out, options);
 }
 
-void write_sample_outputs(const SampleStudy& study, const NumericTableView& loads, OutputFolder& out,
-                          const SampleOutputOptions& options) {
+void write_sample_outputs(const SampleStudy& study, const NumericTableView& loads,
+                          OutputFolder& out, const SampleOutputOptions& options) {
   const std::vector<std::string> inputs = report::subject_input_files(study.subject);
   for (const std::string& file : inputs) out.protect_input(file);
   const fs::path& folder = out.staging();

@@ -57,7 +57,7 @@ void write_sample_outputs(const SampleStudy& study, const std::filesystem::path&
 void write_sample_outputs(const SampleStudy& study, OutputFolder& out,
                           const SampleOutputOptions& options);
 // The same with `loads` = study.run.result.table() already made by the caller (built once).
-void write_sample_outputs(const SampleStudy& study, const NumericTableView& loads, OutputFolder& out,
-                          const SampleOutputOptions& options);
+void write_sample_outputs(const SampleStudy& study, const NumericTableView& loads,
+                          OutputFolder& out, const SampleOutputOptions& options);
 
 }  // namespace jointload::studies

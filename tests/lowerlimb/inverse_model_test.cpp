@@ -1,6 +1,8 @@
 #include "lowerlimb/inverse_model.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -113,6 +115,25 @@ TEST(InverseModel, ThreadCountDoesNotChangeTheResult) {
   EXPECT_EQ(one.result.max_condition_estimate, serial.result.max_condition_estimate);
   const NumericTable a = one.result.table(), b = three.result.table();
   EXPECT_EQ(a.rows, b.rows);
+}
+
+// loads_view reads the run's loads table in place: the columns and every number (bit for bit) of
+// the table built row by row.
+TEST(InverseModel, LoadsViewIsTheLoadsTable) {
+  const LoadedSubject s = load_subject(subject_path("sample_normal.yaml"));
+  InverseRunOptions options;
+  options.frames = 301;
+  const InverseRun run = run_inverse(s.subject, s.kinematics, options);
+  const NumericTable table = run.result.table();
+  const NumericTableView view = loads_view(run);
+  ASSERT_EQ(view.columns(), table.columns);
+  ASSERT_EQ(view.row_count(), table.rows.size());
+  ASSERT_GT(table.columns.size(), run.result.schema.columns.size());  // normalised copies too
+  for (std::size_t r = 0; r < table.rows.size(); ++r)
+    for (std::size_t c = 0; c < table.columns.size(); ++c)
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(view.value(r, c)),
+                std::bit_cast<std::uint64_t>(table.rows[r][c]))
+          << table.columns[c] << " row " << r;
 }
 
 // The same registration expressed for a right knee facing left and a left knee facing right.
