@@ -1,8 +1,7 @@
 #include "lowerlimb/inverse_model.hpp"
 
-#include <bit>
 #include <cmath>
-#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -130,10 +129,11 @@ TEST(InverseModel, LoadsViewIsTheLoadsTable) {
   ASSERT_EQ(view.row_count(), table.rows.size());
   ASSERT_GT(table.columns.size(), run.result.schema.columns.size());  // normalised copies too
   for (std::size_t r = 0; r < table.rows.size(); ++r)
-    for (std::size_t c = 0; c < table.columns.size(); ++c)
-      ASSERT_EQ(std::bit_cast<std::uint64_t>(view.value(r, c)),
-                std::bit_cast<std::uint64_t>(table.rows[r][c]))
+    for (std::size_t c = 0; c < table.columns.size(); ++c) {
+      const double in_view = view.value(r, c);
+      ASSERT_EQ(std::memcmp(&in_view, &table.rows[r][c], sizeof in_view), 0)
           << table.columns[c] << " row " << r;
+    }
 }
 
 // The same registration expressed for a right knee facing left and a left knee facing right.
