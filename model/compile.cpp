@@ -416,6 +416,8 @@ decltype(auto) at_entry(const YamlNode& entry, Add&& add) {
   }
 }
 
+}  // namespace
+
 void read_bodies(const YamlNode& root, Builder& b) {
   for (const auto& [name, body] : root.child("bodies").entries()) {
     const double mass = b.positive(body.child("mass_kg"));
@@ -455,6 +457,8 @@ void read_points(const YamlNode& root, Builder& b) {
     });
   }
 }
+
+namespace {
 
 void read_speeds(const YamlNode& root, Builder& b) {
   for (const YamlNode& speed : root.child("speeds").items()) {
@@ -569,34 +573,34 @@ void read_dependent_loads(const YamlNode& root, Builder& b) {
   }
 }
 
-std::unique_ptr<LigamentSet> read_ligaments(const YamlNode& root, Builder& b) {
-  const auto spec = root.optional("ligaments");
-  if (!spec) return nullptr;
-  const YamlNode bundles_node = spec->child("bundles");
+}  // namespace
+
+std::vector<LigamentBundle> read_ligament_bundles(const YamlNode& spec, Builder& b) {
+  const YamlNode bundles_node = spec.child("bundles");
   const YamlNode bundles = b.is_reference(bundles_node) ? b.reference(bundles_node) : bundles_node;
-  const auto attachment_entries = spec->child("attachments").entries();
+  const auto attachment_entries = spec.child("attachments").entries();
   if (attachment_entries.size() != 2)
-    spec->child("attachments").fail("expected two entries {BUNDLE_KEY: BODY, BUNDLE_KEY: BODY}");
+    spec.child("attachments").fail("expected two entries {BUNDLE_KEY: BODY, BUNDLE_KEY: BODY}");
   const std::string first_key = attachment_entries[0].first;
   const std::string second_key = attachment_entries[1].first;
   const kane::BodyId first_body = b.body(attachment_entries[0].second);
   const kane::BodyId second_body = b.body(attachment_entries[1].second);
-  const forces::LigamentLawKind law = spec->child("law").choice<forces::LigamentLawKind>(
+  const forces::LigamentLawKind law = spec.child("law").choice<forces::LigamentLawKind>(
       {{"quadratic", forces::LigamentLawKind::kOuttenQuadratic},
        {"engin", forces::LigamentLawKind::kEnginQuadratic},
        {"blankevoort", forces::LigamentLawKind::kBlankevoort}});
   const double toe_strain =
-      spec->has("toe_strain") ? b.number(spec->child("toe_strain")) : forces::kBlankevoortToeStrain;
+      spec.has("toe_strain") ? b.number(spec.child("toe_strain")) : forces::kBlankevoortToeStrain;
   const double damping =
-      spec->has("damping_N_s_per_m") ? b.number(spec->child("damping_N_s_per_m")) : 0.0;
-  if (toe_strain < 0.0) spec->child("toe_strain").fail("must be >= 0");
-  if (damping < 0.0) spec->child("damping_N_s_per_m").fail("must be >= 0");
-  const std::string stiffness_key = spec->text("stiffness");
-  const std::string ratio_key = spec->text_or("reference_length_ratio", "");
-  const std::string length_key = spec->text_or("reference_length_m", "");
+      spec.has("damping_N_s_per_m") ? b.number(spec.child("damping_N_s_per_m")) : 0.0;
+  if (toe_strain < 0.0) spec.child("toe_strain").fail("must be >= 0");
+  if (damping < 0.0) spec.child("damping_N_s_per_m").fail("must be >= 0");
+  const std::string stiffness_key = spec.text("stiffness");
+  const std::string ratio_key = spec.text_or("reference_length_ratio", "");
+  const std::string length_key = spec.text_or("reference_length_m", "");
   if (ratio_key.empty() == length_key.empty())
-    spec->fail("give one of 'reference_length_ratio' and 'reference_length_m'");
-  const std::string group_key = spec->text_or("group", "");
+    spec.fail("give one of 'reference_length_ratio' and 'reference_length_m'");
+  const std::string group_key = spec.text_or("group", "");
   const std::vector<std::string>& excluded = b.options().excluded_ligament_groups;
 
   std::vector<LigamentBundle> out;
@@ -632,6 +636,15 @@ std::unique_ptr<LigamentSet> read_ligaments(const YamlNode& root, Builder& b) {
     }
     out.push_back(l);
   }
+  return out;
+}
+
+namespace {
+
+std::unique_ptr<LigamentSet> read_ligaments(const YamlNode& root, Builder& b) {
+  const auto spec = root.optional("ligaments");
+  if (!spec) return nullptr;
+  std::vector<LigamentBundle> out = read_ligament_bundles(*spec, b);
   for (LigamentBundle& l : out) {
     l.on_second = b.kane().add_known_force(l.name + "_on_" + b.kane().body_name(l.second_body),
                                            l.second_body, l.second_point);
@@ -788,24 +801,28 @@ void read_outputs(const YamlNode& root, Model& model, const Builder& b) {
 
 }  // namespace
 
-Model compile_model(const std::string& description_path, const ElementRegistry& registry,
-                    const CompileOptions& options) {
-  const YamlDocument description = YamlDocument::load(description_path);
-  const YamlNode root = description.root();
+void OpenedDescription::check_unknown_keys() const {
+  description.check_unknown_keys();
+  for (const YamlDocument& doc : parameter_documents) doc.check_unknown_keys();
+}
+
+OpenedDescription open_description(const std::string& description_path,
+                                   const CompileOptions& options, Model& model) {
+  OpenedDescription opened{YamlDocument::load(description_path), {}, std::nullopt};
+  const YamlNode root = opened.description.root();
   if (!root.is_map()) root.fail("expected a model description (a YAML map)");
   const std::string format = root.text("format");
   if (format != "jointload-model-1")
     root.child("format").fail("'" + format + "' is not a known format (jointload-model-1)");
 
-  Model model;
   model.source = description_path;
   model.files.push_back(description_path);
   model.name = root.text("name");
   model.title = root.text_or("title", model.name);
 
   // Parameters: the description's default set, the user's file layered over it.
-  std::vector<YamlDocument> parameter_documents;
-  std::optional<YamlNode> parameters;
+  std::vector<YamlDocument>& parameter_documents = opened.parameter_documents;
+  std::optional<YamlNode>& parameters = opened.parameters;
   if (const auto p = root.optional("parameters")) {
     const fs::path path = (fs::path(description_path).parent_path() / p->text()).lexically_normal();
     parameter_documents.push_back(YamlDocument::load(path.string()));
@@ -829,6 +846,17 @@ Model compile_model(const std::string& description_path, const ElementRegistry& 
     if (!parameters) root.fail("parameters were generated, but the model has no 'parameters:'");
     parameters = layered(generated, *parameters);
   }
+  return opened;
+}
+
+Model compile_model(const std::string& description_path, const ElementRegistry& registry,
+                    const CompileOptions& options) {
+  Model model;
+  const OpenedDescription opened = open_description(description_path, options, model);
+  const YamlNode root = opened.root();
+  const std::optional<YamlNode>& parameters = opened.parameters;
+  // The forward side's sections (model/forward_compile.hpp) are read by `jointload simulate`.
+  for (const char* key : kForwardOnlySections) root.has(key);
 
   Builder b(model, parameters, options);
   model.time_slot = model.quantities.add("time", Dimension::Time);
@@ -858,8 +886,7 @@ Model compile_model(const std::string& description_path, const ElementRegistry& 
                        "its columns in the motion table");
   read_outputs(root, model, b);
 
-  description.check_unknown_keys();
-  for (const YamlDocument& doc : parameter_documents) doc.check_unknown_keys();
+  opened.check_unknown_keys();
 
   // Reference pose: the motion at reference_time, for the bundles' reference lengths.
   if (ligament_element) {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/yaml_reader.hpp"
+#include "model/ligament_set.hpp"
 #include "model/model.hpp"
 
 namespace jointload::model {
@@ -97,5 +98,32 @@ class Builder {
 
 Model compile_model(const std::string& description_path, const ElementRegistry& registry,
                     const CompileOptions& options = {});
+
+// The parts of a description both compilers read, with the same keys and errors: this one
+// (inverse: kane::Model) and model/forward_compile.hpp (forward: dynamics::ForwardModel). One file
+// may carry both sides; each compiler accepts the other's sections without reading them (their
+// typos are reported by the compiler that reads them).
+inline constexpr const char* kInverseOnlySections[] = {
+    "reference_time",  "speeds", "unknowns", "known_loads",
+    "dependent_loads", "motion", "elements", "outputs"};
+inline constexpr const char* kForwardOnlySections[] = {
+    "joints", "springs", "coordinate_springs", "applied_loads", "constraints", "simulation"};
+
+// The description file and its parameter files, opened: format, name and title checked and set in
+// `model` (with model.files), the parameters layered as CompileOptions says.
+struct OpenedDescription {
+  YamlDocument description;
+  std::vector<YamlDocument> parameter_documents;
+  std::optional<YamlNode> parameters;
+  YamlNode root() const { return description.root(); }
+  void check_unknown_keys() const;  // the description and every parameter file
+};
+OpenedDescription open_description(const std::string& description_path,
+                                   const CompileOptions& options, Model& model);
+void read_bodies(const YamlNode& root, Builder& b);  // `bodies:` into b.kane(), in file order
+void read_points(const YamlNode& root, Builder& b);  // `points:` (optional)
+// The bundles of a `ligaments:` map with their laws; their attachments are added to b.kane() as
+// points NAME_<attachment key>. Carries no loads or quantities (the inverse side adds those).
+std::vector<LigamentBundle> read_ligament_bundles(const YamlNode& spec, Builder& b);
 
 }  // namespace jointload::model
