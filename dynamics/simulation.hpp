@@ -9,7 +9,8 @@
 // (N, M) = (6, 6) and (12, 12) that holds it: the rows of the unused coordinates are q_i = 0 and
 // of the unused algebraic unknowns x_j = 0, both already solved at the start, so Newton sees a
 // block-diagonal extension and the model's own rows converge as in an exact-size system (to
-// rounding: the double pendulum of tests/model agrees with ForwardSystem<2, 0> to 1e-15). Larger
+// rounding: in tests/model the 3-D double pendulum agrees with ForwardSystem<6, 0> bit for bit,
+// a body sliding on a plane with ForwardSystem<6, 1> to 1e-11 over 800 steps). Larger
 // models are refused (std::invalid_argument); build them with dynamics::ForwardSystem<N, M>.
 //
 // Start: q0 and qd0 must satisfy the constraints (the caller checks, naming its input); the

@@ -404,18 +404,6 @@ Eigen::Matrix3d read_inertia(const YamlNode& node, double mass, const Builder& b
   return inertia;
 }
 
-// kane::Model refuses what it cannot build (a load acting and reacting on one body, a name given
-// twice ...) with std::invalid_argument; from a description that is bad input: an InputError at
-// the entry that asked for it (FILE:LINE:'field'), found by fuzz_model_description.
-template <class Add>
-decltype(auto) at_entry(const YamlNode& entry, Add&& add) {
-  try {
-    return add();
-  } catch (const std::invalid_argument& e) {
-    entry.fail(e.what());
-  }
-}
-
 }  // namespace
 
 void read_bodies(const YamlNode& root, Builder& b) {

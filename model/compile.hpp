@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -98,6 +99,19 @@ class Builder {
 
 Model compile_model(const std::string& description_path, const ElementRegistry& registry,
                     const CompileOptions& options = {});
+
+// kane::Model and dynamics::ForwardModel refuse what they cannot build (a load acting and reacting
+// on one body, a name given twice, a joint whose parent has none ...) with std::invalid_argument;
+// from a description that is bad input: an InputError at the entry that asked for it
+// (FILE:LINE:'field'), found by fuzz_model_description.
+template <class Add>
+decltype(auto) at_entry(const YamlNode& entry, Add&& add) {
+  try {
+    return add();
+  } catch (const std::invalid_argument& e) {
+    entry.fail(e.what());
+  }
+}
 
 // The parts of a description both compilers read, with the same keys and errors: this one
 // (inverse: kane::Model) and model/forward_compile.hpp (forward: dynamics::ForwardModel). One file

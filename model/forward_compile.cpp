@@ -65,16 +65,6 @@ kane::RotationSequence sequence(const YamlNode& node) {
   return node.choice(sequences);
 }
 
-// Errors of dynamics::ForwardModel (std::invalid_argument) at the entry that caused them.
-template <class Add>
-decltype(auto) at_entry(const YamlNode& entry, Add&& add) {
-  try {
-    return add();
-  } catch (const std::invalid_argument& e) {
-    entry.fail(e.what());
-  }
-}
-
 struct Compiler {
   Builder& b;
   ForwardDescription& out;

@@ -3,6 +3,10 @@
 # elbow that the prescribed motion needs. Solve it with
 #   jointload kane data/models/two_link_arm.yaml data/motions/two_link_arm_swing.csv -o out
 # Illustrative numbers (roughly an adult arm), not a published model.
+# The same file describes the forward side (joints, initial state, applied loads:
+# model/forward_compile.hpp): the arm released from 40 deg forward, elbow straight, swinging as
+# a double pendulum with the hand load, by
+#   jointload simulate data/models/two_link_arm.yaml -o out/arm_swing
 format: jointload-model-1
 name: two_link_arm
 title: "Two-link arm: shoulder and elbow reactions of a prescribed swing"
@@ -67,3 +71,13 @@ outputs:
   - {column: elbow_y_N, value: F_elbow2, unit: N, frame: ground, meaning: "upper arm on forearm"}
   - {column: elbow_z_N, value: F_elbow3, unit: N, frame: ground, meaning: "upper arm on forearm"}
   - {column: elbow_torque_z_Nm, value: T_elbow3, unit: Nm, frame: ground, meaning: "upper arm on forearm"}
+
+# Forward side (read by `jointload simulate`; `jointload kane` leaves it alone).
+joints:
+  shoulder: {type: revolute, parent: ground, child: upper_arm, axis: [0, 0, 1],
+             initial: {angle_deg: 40}}
+  elbow: {type: revolute, parent: upper_arm, child: forearm, parent_at_m: [0, -0.30, 0],
+          axis: [0, 0, 1]}
+applied_loads:
+  - {name: hand_load, force: forearm, at: hand, value_N: [0, -20, 0]}
+simulation: {integrator: newmark, dt_s: 0.001, duration_s: 2}
