@@ -110,7 +110,8 @@ struct Compiler {
     const bool one = j.kind == JointKind::Revolute || j.kind == JointKind::Prismatic;
     if (one) {
       const Eigen::Vector3d axis = b.vector3(spec.child("axis"));
-      if (!(axis.norm() > 0.0)) spec.child("axis").fail("the axis must not be zero");
+      if (!(axis.norm() > 0.0) || !std::isfinite(axis.norm()))
+        spec.child("axis").fail("the axis must be finite and not zero");
       j.axis = axis.normalized();
     } else {
       j.sequence = sequence(spec.child("sequence"));
@@ -316,7 +317,8 @@ struct Compiler {
         point_node.fail("point '" + point_node.text() + "' is on ground; name a moving body's");
       if (c.kind == dynamics::ConstraintKind::PointOnPlane) {
         const Eigen::Vector3d normal = b.vector3(spec.child("normal"));
-        if (!(normal.norm() > 0.0)) spec.child("normal").fail("the normal must not be zero");
+        if (!(normal.norm() > 0.0) || !std::isfinite(normal.norm()))
+          spec.child("normal").fail("the normal must be finite and not zero");
         c.normal = normal.normalized();
         c.centre =
             spec.has("through_m") ? b.vector3(spec.child("through_m")) : Eigen::Vector3d::Zero();
@@ -375,7 +377,11 @@ struct Compiler {
         set_law_reference(l);
       }
       pl.law = l.law;
-      fm().add_ligament(pl);
+      try {
+        fm().add_ligament(pl);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(location(out.source, 0, "ligaments") + e.what());
+      }
     }
   }
 

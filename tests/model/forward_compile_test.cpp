@@ -272,6 +272,46 @@ TEST_F(ForwardCompile, AppliedPulseWorkBalancesTheEnergyChange) {
   EXPECT_LT(worst, 1e-4 * peak_work);
 }
 
+// A pendulum held by two bundles from ground to its tip, the inverse side's `ligaments:` map:
+// L0 = L(initial pose) / ratio, so both start taut (ratio > 1) and the swing is conservative.
+std::string ligament_pendulum_yaml(double dt) {
+  return pendulum_yaml(0.8, 1.5, 20, dt, 2.0) +
+         "ligaments:\n  bundles:\n"
+         "    front: {ground_m: [0.3, -0.9, 0], rod_m: [0, -0.8, 0], k_N: 2000, ratio: 1.02}\n"
+         "    back: {ground_m: [-0.3, -0.9, 0], rod_m: [0, -0.8, 0], k_N: 2000, ratio: 1.02}\n"
+         "  attachments: {ground_m: ground, rod_m: rod}\n"
+         "  law: quadratic\n  stiffness: k_N\n  reference_length_ratio: ratio\n";
+}
+
+TEST_F(ForwardCompile, LigamentBundlesUseTheInverseSidesLawsAndStoreEnergy) {
+  const ForwardDescription d = compile_forward_model(write(ligament_pendulum_yaml(1e-3)));
+  ASSERT_EQ(d.model.ligaments().size(), 2u);
+  const double angle = 20.0 * M_PI / 180.0;
+  const Eigen::Vector3d tip(0.8 * std::sin(angle), -0.8 * std::cos(angle), 0.0);
+  const double front_length = (tip - Eigen::Vector3d(0.3, -0.9, 0)).norm();
+  EXPECT_NEAR(d.model.ligaments()[0].law.reference_length_m, front_length / 1.02, 1e-15);
+  EXPECT_EQ(d.model.ligaments()[0].law.kind, forces::LigamentLawKind::kOuttenQuadratic);
+  // The energy error is the trapezoidal rule's truncation error on a nonlinear system: second
+  // order in dt, and small against the energy the bundles store.
+  double worst[2] = {0.0, 0.0}, peak_elastic = 0.0;
+  for (int level = 0; level < 2; ++level) {
+    const dynamics::Simulation s = simulated(compile_forward_model(
+        write(ligament_pendulum_yaml(level == 0 ? 1e-3 : 5e-4), "level.yaml")));
+    ASSERT_TRUE(s.ok());
+    for (const auto& sample : s.samples) {
+      worst[level] = std::max(worst[level], std::abs(sample.balance_J(s.samples.front().energy)));
+      peak_elastic = std::max(peak_elastic, sample.energy.elastic);
+    }
+  }
+  std::printf(
+      "pendulum on two quadratic bundles: elastic energy up to %.4f J, energy balance "
+      "%.2e J at dt 1 ms, %.2e J at 0.5 ms\n",
+      peak_elastic, worst[0], worst[1]);
+  EXPECT_GT(peak_elastic, 0.01);
+  EXPECT_LT(worst[0], 1e-3 * peak_elastic);
+  EXPECT_NEAR(worst[0] / worst[1], 4.0, 0.4);
+}
+
 const char* kGood =
     "format: jointload-model-1\nname: two\n"
     "bodies:\n  upper: {mass_kg: 1, inertia_kg_m2: [0.1, 0.1, 0.1]}\n"
