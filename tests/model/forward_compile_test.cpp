@@ -91,6 +91,13 @@ dynamics::Simulation simulated(const ForwardDescription& d) {
   return s;
 }
 
+double worst_balance_J(const dynamics::Simulation& s) {
+  double worst = 0.0;
+  for (const auto& sample : s.samples)
+    worst = std::max(worst, std::abs(sample.balance_J(s.samples.front().energy)));
+  return worst;
+}
+
 double measured_period(const std::string& path) {
   const dynamics::Simulation s = simulated(compile_forward_model(path));
   const std::vector<double> crossings = zero_crossings(s);
@@ -258,14 +265,11 @@ TEST_F(ForwardCompile, AppliedPulseWorkBalancesTheEnergyChange) {
       "  - {name: push, force: rod, at: tip, pulse: {shape: haversine, start_s: 0.1, "
       "duration_s: 0.2, peak_N: [3, 0, 0]}}\n"
       "  - {name: twist, torque: rod, axes: body, value_Nm: [0, 0, -0.2]}\n";
-  const ForwardDescription d = compile_forward_model(write(yaml));
-  const dynamics::Simulation s = simulated(d);
+  const dynamics::Simulation s = simulated(compile_forward_model(write(yaml)));
   ASSERT_TRUE(s.ok());
-  double worst = 0.0, peak_work = 0.0;
-  for (const auto& sample : s.samples) {
-    worst = std::max(worst, std::abs(sample.balance_J(s.samples.front().energy)));
-    peak_work = std::max(peak_work, std::abs(sample.work_J));
-  }
+  const double worst = worst_balance_J(s);
+  double peak_work = 0.0;
+  for (const auto& sample : s.samples) peak_work = std::max(peak_work, std::abs(sample.work_J));
   std::printf("pulse on a pendulum: work up to %.4f J, energy balance within %.2e J\n", peak_work,
               worst);
   EXPECT_GT(peak_work, 0.05);
@@ -298,10 +302,9 @@ TEST_F(ForwardCompile, LigamentBundlesUseTheInverseSidesLawsAndStoreEnergy) {
     const dynamics::Simulation s = simulated(compile_forward_model(
         write(ligament_pendulum_yaml(level == 0 ? 1e-3 : 5e-4), "level.yaml")));
     ASSERT_TRUE(s.ok());
-    for (const auto& sample : s.samples) {
-      worst[level] = std::max(worst[level], std::abs(sample.balance_J(s.samples.front().energy)));
+    worst[level] = worst_balance_J(s);
+    for (const auto& sample : s.samples)
       peak_elastic = std::max(peak_elastic, sample.energy.elastic);
-    }
   }
   std::printf(
       "pendulum on two quadratic bundles: elastic energy up to %.4f J, energy balance "
