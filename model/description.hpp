@@ -71,6 +71,12 @@
 //   # dimension (deg from rad, mm from m; N, Nm, m, s, '' as is); normalise: body_weight (a *_bw
 //   # copy) or body_weight_metre (*_bwm).
 //
+// The forward side (joints with initial states, springs, coordinate springs, applied loads as
+// functions of time, constraints, integrator settings) is read by model::compile_forward_model
+// into a dynamics::ForwardModel for `jointload simulate`; its sections are listed in
+// model/forward_compile.hpp. One file may carry both sides: each compiler leaves the other's
+// top-level sections alone (model/compile.hpp: kInverseOnlySections, kForwardOnlySections).
+//
 // Quantities a description can name: `time`; every unknown by its name; every dependent load's
 // magnitude by its name; every input (vector: NAME.1..3); per ligament bundle NAME.length,
 // NAME.strain, NAME.force; and what elements add (their headers list them).
