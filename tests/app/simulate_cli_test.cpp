@@ -97,5 +97,23 @@ TEST_F(SimulateCli, BadInputIsOneLineWithNoOutput) {
   expect_refused((dir_ / "missing.yaml").string(), "missing.yaml");
 }
 
+TEST_F(SimulateCli, NewtonFailureNamesTimeReasonAndStateWithNoOutput) {
+  // A constraint that holds whatever the motion (the hinge's own point on a plane through it):
+  // its row of G is zero, the Newton matrix singular.
+  const std::string model = write("redundant.yaml",
+                                  "format: jointload-model-1\nname: redundant\n"
+                                  "gravity_m_s2: [0, -9.81, 0]\n"
+                                  "bodies:\n  rod: {mass_kg: 1, mass_centre_m: [0, -0.5, 0], "
+                                  "inertia_kg_m2: [0.1, 0, 0.1]}\n"
+                                  "points:\n  pivot: {body: rod, at_m: [0, 0, 0]}\n"
+                                  "joints:\n  hinge: {type: revolute, parent: ground, child: "
+                                  "rod, axis: [0, 0, 1], initial: {angle_deg: 10}}\n"
+                                  "constraints:\n  - {name: pivot_on_floor, type: "
+                                  "point_on_plane, point: pivot, normal: [0, 1, 0]}\n")
+                                .string();
+  expect_refused(model, "did not converge (the Newton-Raphson matrix is singular");
+  expect_refused(model, "last converged state at t = 0 s: q = [0.174533]");
+}
+
 }  // namespace
 }  // namespace jointload
