@@ -3,10 +3,6 @@
 # elbow that the prescribed motion needs. Solve it with
 #   jointload kane data/models/two_link_arm.yaml data/motions/two_link_arm_swing.csv -o out
 # Illustrative numbers (roughly an adult arm), not a published model.
-# The same file describes the forward side (joints, initial state, applied loads:
-# model/forward_compile.hpp): the arm released from 40 deg forward, elbow straight, swinging as
-# a double pendulum with the hand load, by
-#   jointload simulate data/models/two_link_arm.yaml -o out/arm_swing
 format: jointload-model-1
 name: two_link_arm
 title: "Two-link arm: shoulder and elbow reactions of a prescribed swing"
@@ -72,7 +68,9 @@ outputs:
   - {column: elbow_z_N, value: F_elbow3, unit: N, frame: ground, meaning: "upper arm on forearm"}
   - {column: elbow_torque_z_Nm, value: T_elbow3, unit: Nm, frame: ground, meaning: "upper arm on forearm"}
 
-# Forward side (read by `jointload simulate`; `jointload kane` leaves it alone).
+# Forward side (model/forward_compile.hpp; `jointload kane` leaves it alone): the arm released
+# from 40 deg forward, elbow straight, swinging as a double pendulum with the hand load, by
+#   jointload simulate data/models/two_link_arm.yaml -o out/arm_swing
 joints:
   shoulder: {type: revolute, parent: ground, child: upper_arm, axis: [0, 0, 1],
              initial: {angle_deg: 40}}
