@@ -123,7 +123,7 @@ void run(const SimulateOptions& o) {
   }
   const dynamics::Simulation s = [&] {
     try {
-      return dynamics::simulate(d.model, d.q0, d.qd0, {}, settings);
+      return dynamics::simulate(d.model, d.q0, d.qd0, d.algebraic0, settings);
     } catch (const std::invalid_argument& e) {
       throw InputError(o.model + ": " + e.what());
     }

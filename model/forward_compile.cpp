@@ -301,6 +301,97 @@ struct Compiler {
     }
   }
 
+  // A surface of a surface_contact: a height field in the body's axes from its origin (the
+  // description's convention), moved to the engine's (from the mass centre): the polynomial
+  // re-expanded about the mass centre, g(u, v) = f(u + d_u, v + d_v) - d_h.
+  dynamics::HeightPatch read_surface(const YamlNode& spec) {
+    dynamics::HeightPatch patch;
+    patch.body = b.body(spec.child("body"));
+    const auto axis = [&](const char* key, int fallback) {
+      if (!spec.has(key)) return fallback;
+      return spec.child(key).choice<int>({{"x", 0}, {"y", 1}, {"z", 2}});
+    };
+    const int h = axis("height_axis", 1), u = axis("u_axis", 0), v = axis("v_axis", 2);
+    const double outward = spec.child("outward").choice<double>({{"1", 1.0}, {"-1", -1.0}});
+    const Eigen::Vector3d d = b.from_origin_to_mass_centre(patch.body);
+    const bool sphere = spec.has("sphere");
+    if (sphere == spec.has("coefficients_m"))
+      spec.fail("give one of 'coefficients_m' (a polynomial) and 'sphere' (a cap)");
+    std::vector<double> coefficients = {0.0};
+    if (!sphere) {
+      coefficients.clear();
+      for (const YamlNode& item : spec.child("coefficients_m").items())
+        coefficients.push_back(b.number(item));
+    }
+    try {
+      patch.polynomial =
+          forces::polynomial_surface(coefficients, h, u, v, outward, 1.0, spec.where() + "surface");
+    } catch (const InputError& e) {
+      spec.fail(e.what());
+    }
+    if (sphere) {
+      const YamlNode cap = spec.child("sphere");
+      patch.sphere_cap = true;
+      patch.cap_centre = b.vector3(cap.child("centre_m")) - d;
+      patch.cap_radius = b.positive(cap.child("radius_m"));
+      return patch;
+    }
+    forces::PolynomialSurface& s = patch.polynomial;
+    const auto binomial = [](int n, int k) {
+      double c = 1.0;
+      for (int i = 1; i <= k; ++i) c = c * (n - k + i) / i;
+      return c;
+    };
+    auto shifted = s.a;
+    for (auto& row : shifted) row.fill(0.0);
+    for (int p = 0; p <= s.degree; ++p)
+      for (int q = 0; p + q <= s.degree; ++q)
+        for (int i = 0; i <= p; ++i)
+          for (int j = 0; j <= q; ++j)
+            shifted[i][j] += s.a[p][q] * binomial(p, i) * binomial(q, j) * std::pow(d[u], p - i) *
+                             std::pow(d[v], q - j);
+    shifted[0][0] -= d[h];
+    s.a = shifted;
+    return patch;
+  }
+
+  // The contact coordinates (u_a, v_a, u_b, v_b) where the surfaces touch at q0 (Gauss-Newton on
+  // the five geometric rows, from (0, 0, 0, 0)); the pose must make them hold to 1e-9 m.
+  void solve_contact_coordinates(const YamlNode& spec, int constraint) {
+    const dynamics::Constraint& c = out.model.constraints()[static_cast<std::size_t>(constraint)];
+    dynamics::Kinematics<double> k;
+    dynamics::body_kinematics<double>(out.model, out.q0, out.qd0,
+                                      Vector(Vector::Zero(out.q0.size())), k);
+    Vector x = Vector::Zero(out.model.algebraic_count());
+    const auto rows = [&](const Vector& at) {
+      dynamics::PatchPoint<double> a, bb;
+      dynamics::surface_contact(c, k, at, a, bb);
+      Eigen::Matrix<double, 5, 1> r;
+      r << a.point - bb.point, a.normal.dot(bb.tangent_u), a.normal.dot(bb.tangent_v);
+      return r;
+    };
+    for (int iteration = 0; iteration < 50; ++iteration) {
+      const Eigen::Matrix<double, 5, 1> r = rows(x);
+      Eigen::Matrix<double, 5, 4> jacobian;
+      for (int j = 0; j < 4; ++j) {
+        Vector plus = x, minus = x;
+        plus[c.first_algebraic + 1 + j] += 1e-7;
+        minus[c.first_algebraic + 1 + j] -= 1e-7;
+        jacobian.col(j) = (rows(plus) - rows(minus)) / 2e-7;
+      }
+      const Eigen::Vector4d step = jacobian.colPivHouseholderQr().solve(-r);
+      if (!step.allFinite()) break;
+      x.segment<4>(c.first_algebraic + 1) += step;
+      if (step.norm() < 1e-14) break;
+    }
+    const double residual = rows(x).norm();
+    if (!(residual <= 1e-9))
+      spec.fail("the initial pose does not put the surfaces in contact (residual " +
+                format_significant(residual, 3) +
+                " m of the contact equations): set the joints' 'initial' so they touch");
+    out.algebraic0.segment<4>(c.first_algebraic + 1) = x.segment<4>(c.first_algebraic + 1);
+  }
+
   std::vector<YamlNode> read_constraints(const YamlNode& root) {
     std::vector<YamlNode> specs;
     const auto constraints = root.optional("constraints");
@@ -310,7 +401,15 @@ struct Compiler {
       c.name = spec.text("name");
       c.kind = spec.choice<dynamics::ConstraintKind>(
           "type", {{"point_on_plane", dynamics::ConstraintKind::PointOnPlane},
-                   {"point_on_sphere", dynamics::ConstraintKind::PointOnSphere}});
+                   {"point_on_sphere", dynamics::ConstraintKind::PointOnSphere},
+                   {"surface_contact", dynamics::ConstraintKind::SurfaceContact}});
+      if (c.kind == dynamics::ConstraintKind::SurfaceContact) {
+        c.surface_a = read_surface(spec.child("surface_a"));
+        c.surface_b = read_surface(spec.child("surface_b"));
+        at_entry(spec, [&] { return fm().add_constraint(c); });
+        specs.push_back(spec);
+        continue;
+      }
       const YamlNode point_node = spec.child("point");
       c.point = point(point_node);
       if (fm().point(c.point).body == kGround)
@@ -387,6 +486,14 @@ struct Compiler {
 
   void check_initial_state(const std::vector<YamlNode>& specs) {
     if (specs.empty()) return;
+    out.algebraic0 = Vector::Zero(out.model.algebraic_count());
+    bool surface = false;
+    for (std::size_t c = 0; c < specs.size(); ++c)
+      if (out.model.constraints()[c].kind == dynamics::ConstraintKind::SurfaceContact) {
+        solve_contact_coordinates(specs[c], static_cast<int>(c));
+        surface = true;
+      }
+    if (surface) return;  // the contact rows hold; point constraints beside them: see the header
     const Vector phi = dynamics::constraint_values(out.model, out.q0);
     const Eigen::MatrixXd g = dynamics::constraint_jacobian(out.model, out.q0);
     const Vector rate = g * out.qd0;

@@ -45,6 +45,17 @@
 //   constraints:                   # holonomic, workless, bilateral; multiplier = the force [N]
 //     - {name: on_floor, type: point_on_plane, point: P, normal: [0, 1, 0], through_m: [0, 0, 0]}
 //     - {name: on_ball, type: point_on_sphere, point: P, centre_m: [0, -1, 0], radius_m: 1}
+//     - name: ball_on_floor        # Engin's contact: a point on both surfaces, normals colinear;
+//       type: surface_contact      # the multiplier presses them together [N]
+//       surface_a: {body: ground, coefficients_m: [0], outward: 1}   # height field h = f(u, v),
+//                                  # a_pq in table order (a00, a01, .., an0; SI), body axes from
+//                                  # its origin; height_axis / u_axis / v_axis x|y|z (default y,
+//                                  # x, z: Engin's y = f(x, z)); outward 1: material at h < f
+//       surface_b: {body: ball, sphere: {centre_m: [0, 0, 0], radius_m: 0.1}, outward: -1}
+//                                  # or a spherical cap (outward -1: the lower cap)
+//     # The contact coordinates at the start are solved from the initial pose (which must make
+//     # the surfaces touch, to 1e-9 m); with a surface contact, point constraints beside it are
+//     # not checked at the start. Bilateral: the contact holds and may pull.
 //   simulation:                    # defaults for `jointload simulate` (its options override)
 //     {integrator: newmark, rho_infinity: 0.8, dt_s: 0.001, duration_s: 1,
 //      increment_tolerance: 1e-10, max_halvings: 6}     # integrator: newmark | generalized-alpha
@@ -74,6 +85,9 @@ struct ForwardDescription {
   std::vector<std::string> files;  // the description and its parameter files
   dynamics::ForwardModel model;
   Eigen::VectorXd q0, qd0;
+  // Algebraic unknowns at the start: the contact coordinates of surface contacts (solved from
+  // q0), zero elsewhere; pass to dynamics::simulate.
+  Eigen::VectorXd algebraic0;
   dynamics::SimulationSettings simulation;
   std::vector<ForwardCoordinate> coordinates;  // model's coordinate order
 };

@@ -55,6 +55,11 @@ class ForwardCompile : public ::testing::Test {
 };
 
 std::string number(double v) { return format_number(v); }
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
 std::string vec(const Eigen::Vector3d& v) {
   return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]";
 }
@@ -86,7 +91,7 @@ std::vector<double> zero_crossings(const dynamics::Simulation& s) {
 }
 
 dynamics::Simulation simulated(const ForwardDescription& d) {
-  dynamics::Simulation s = dynamics::simulate(d.model, d.q0, d.qd0, {}, d.simulation);
+  dynamics::Simulation s = dynamics::simulate(d.model, d.q0, d.qd0, d.algebraic0, d.simulation);
   EXPECT_TRUE(s.ok()) << s.failure;
   return s;
 }
@@ -257,6 +262,100 @@ TEST_F(ForwardCompile, BodySlidingOnAPlaneMatchesTheHandBuiltOne) {
   EXPECT_LT(worst_height, 1e-12);
 }
 
+TEST_F(ForwardCompile, BallOnFloorSurfaceContactIsItsCentreOnAPlane) {
+  // Engin-type contact from YAML (a spherical cap on a body whose origin is not its mass centre,
+  // on the polynomial plane h = 0 of ground) against the closed form: the ball's centre moves on
+  // the plane y = r, a point_on_plane constraint of the same body (tests/dynamics do this with
+  // models built by hand).
+  const std::string body =
+      "format: jointload-model-1\nname: ball\ngravity_m_s2: [0, -9.81, 0]\n"
+      "bodies:\n  ball: {mass_kg: 1.2, mass_centre_m: [0.01, -0.03, 0.02], "
+      "inertia_kg_m2: [0.02, 0.005, 0.018]}\n"
+      "points:\n  centre: {body: ball, at_m: [0, 0, 0]}\n"
+      "joints:\n  free:\n    type: free\n    parent: ground\n    child: ball\n"
+      "    sequence: BodyXYZ\n    initial: {position_m: [0.1, 0.1, -0.05], angles_rad: [0.3, "
+      "-0.2, 0.5], velocity_m_s: [0.4, 0, -0.2], rates_rad_s: [0, 0.3, 0]}\n"
+      "simulation: {dt_s: 0.001, duration_s: 0.4, increment_tolerance: 1e-12}\n";
+  ForwardDescription contact = compile_forward_model(
+      write(body + "constraints:\n  - name: on_floor\n    type: surface_contact\n"
+                   "    surface_a: {body: ground, coefficients_m: [0], outward: 1}\n"
+                   "    surface_b: {body: ball, sphere: {centre_m: [0, 0, 0], radius_m: 0.1}, "
+                   "outward: -1}\n",
+            "contact.yaml"));
+  ASSERT_EQ(contact.model.algebraic_count(), 5);
+  ForwardDescription plane = compile_forward_model(write(
+      body + "constraints:\n  - {name: on_floor, type: point_on_plane, point: centre, normal: "
+             "[0, 1, 0], through_m: [0, 0.1, 0]}\n",
+      "plane.yaml"));
+  // The free joint moves the ball's origin (its centre, child_at_m 0): it starts at height r
+  // with no normal velocity (the point_on_plane model's start check confirms it).
+  const dynamics::Simulation a = simulated(contact), b = simulated(plane);
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE(b.ok());
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  double worst_q = 0.0, worst_force = 0.0, peak = 0.0;
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    worst_q = std::max(worst_q, (a.samples[k].q - b.samples[k].q).cwiseAbs().maxCoeff());
+    worst_force =
+        std::max(worst_force, std::abs(a.samples[k].algebraic[0] - b.samples[k].algebraic[0]));
+    peak = std::max(peak, std::abs(b.samples[k].algebraic[0]));
+  }
+  std::printf(
+      "ball on floor, surface_contact vs point_on_plane: max |dq| %.2e, max |d force| "
+      "%.2e N of %.2f N\n",
+      worst_q, worst_force, peak);
+  EXPECT_LT(worst_q, 1e-9);
+  EXPECT_LT(worst_force, 1e-6 * peak);
+  // A pose that lifts the ball off the floor is refused at the constraint.
+  const std::string lifted =
+      error_of(replaced(body, "position_m: [0.1, 0.1, -0.05]", "position_m: [0.1, 0.2, -0.05]") +
+               "constraints:\n  - name: on_floor\n    type: surface_contact\n"
+               "    surface_a: {body: ground, coefficients_m: [0], outward: 1}\n"
+               "    surface_b: {body: ball, sphere: {centre_m: [0, 0, 0], radius_m: 0.1}, "
+               "outward: -1}\n");
+  EXPECT_NE(lifted.find("'constraints[0]': the initial pose does not put the surfaces in contact"),
+            std::string::npos)
+      << lifted;
+}
+
+TEST_F(ForwardCompile, PolynomialSurfaceIsTakenFromTheBodysOrigin) {
+  // f(u, v) = c + a u + b v + A u^2 + C u v + B v^2 on a body whose mass centre is off its origin
+  // (the engine's surfaces are from the mass centre: the compiler re-expands the polynomial).
+  // With the body unrotated and its origin at height -f_min, its lowest point touches the ground
+  // plane there, at (u*, v*) where the gradient vanishes.
+  const double c = 0.02, a = 0.3, bv = -0.2, A = 2.0, C = 0.5, B = 3.0;
+  Eigen::Matrix2d hessian;
+  hessian << 2 * A, C, C, 2 * B;
+  const Eigen::Vector2d low = hessian.lu().solve(Eigen::Vector2d(-a, -bv));
+  const double f_min = c + a * low[0] + bv * low[1] + A * low[0] * low[0] + C * low[0] * low[1] +
+                       B * low[1] * low[1];
+  const Eigen::Vector3d mass_centre(0.03, 0.05, -0.04);
+  // Table order a00, a01, a02, a10, a11, a20 (p the power of u, q of v).
+  const std::string yaml =
+      "format: jointload-model-1\nname: bowl\ngravity_m_s2: [0, -9.81, 0]\n"
+      "bodies:\n  shell: {mass_kg: 1, mass_centre_m: " +
+      vec(mass_centre) +
+      ", inertia_kg_m2: [0.01, 0.01, 0.01]}\n"
+      "joints:\n  free: {type: free, parent: ground, child: shell, sequence: BodyXYZ, "
+      "initial: {position_m: [0, " +
+      number(-f_min) +
+      ", 0]}}\nconstraints:\n  - name: on_floor\n    type: surface_contact\n"
+      "    surface_a: {body: ground, coefficients_m: [0], outward: 1}\n"
+      "    surface_b: {body: shell, outward: -1, coefficients_m: [" +
+      number(c) + ", " + number(bv) + ", " + number(B) + ", " + number(a) + ", " + number(C) +
+      ", " + number(A) + "]}\n";
+  const ForwardDescription d = compile_forward_model(write(yaml));
+  ASSERT_EQ(d.algebraic0.size(), 5);
+  // (u_a, v_a) on the floor in ground axes = the origin-frame (u*, v*); (u_b, v_b) from G.
+  EXPECT_NEAR(d.algebraic0[1], low[0], 1e-12);
+  EXPECT_NEAR(d.algebraic0[2], low[1], 1e-12);
+  EXPECT_NEAR(d.algebraic0[3], low[0] - mass_centre.x(), 1e-12);
+  EXPECT_NEAR(d.algebraic0[4], low[1] - mass_centre.z(), 1e-12);
+  // One metre higher it does not touch.
+  const std::string off = error_of(replaced(yaml, "position_m: [0, ", "position_m: [0, 1 + "));
+  EXPECT_NE(off.find("does not put the surfaces in contact"), std::string::npos) << off;
+}
+
 TEST_F(ForwardCompile, AppliedPulseWorkBalancesTheEnergyChange) {
   std::string yaml = pendulum_yaml(0.8, 1.5, 0, 1e-3, 1.0);
   yaml +=
@@ -323,11 +422,6 @@ const char* kGood =
     "  shoulder: {type: revolute, parent: ground, child: upper, axis: [0, 0, 1]}\n"
     "  elbow: {type: revolute, parent: upper, child: lower, parent_at_m: [0, -1, 0], "
     "axis: [0, 0, 1]}\n";
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  text.replace(text.find(from), from.size(), to);
-  return text;
-}
 
 TEST_F(ForwardCompile, BadInputIsOneLineNamingFileLineAndKey) {
   EXPECT_EQ(error_of(kGood), "");
