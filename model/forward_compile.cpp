@@ -8,7 +8,6 @@
 #include "common/error.hpp"
 #include "common/output.hpp"
 #include "dynamics/equations.hpp"
-#include "dynamics/forward_dynamics.hpp"
 #include "kane/rotation.hpp"
 #include "model/ligament_set.hpp"
 #include "model/load_history.hpp"
@@ -487,25 +486,25 @@ struct Compiler {
   void check_initial_state(const std::vector<YamlNode>& specs) {
     if (specs.empty()) return;
     out.algebraic0 = Vector::Zero(out.model.algebraic_count());
-    bool surface = false;
-    for (std::size_t c = 0; c < specs.size(); ++c)
-      if (out.model.constraints()[c].kind == dynamics::ConstraintKind::SurfaceContact) {
-        solve_contact_coordinates(specs[c], static_cast<int>(c));
-        surface = true;
+    dynamics::Kinematics<double> k;
+    dynamics::body_kinematics<double>(out.model, out.q0, out.qd0,
+                                      Vector(Vector::Zero(out.q0.size())), k);
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      const dynamics::Constraint& c = out.model.constraints()[i];
+      if (c.kind == dynamics::ConstraintKind::SurfaceContact) {
+        solve_contact_coordinates(specs[i], static_cast<int>(i));
+        continue;
       }
-    if (surface) return;  // the contact rows hold; point constraints beside them: see the header
-    const Vector phi = dynamics::constraint_values(out.model, out.q0);
-    const Eigen::MatrixXd g = dynamics::constraint_jacobian(out.model, out.q0);
-    const Vector rate = g * out.qd0;
-    for (std::size_t c = 0; c < specs.size(); ++c) {
-      const int row = out.model.constraints()[c].first_algebraic;
-      if (!(std::abs(phi[row]) <= 1e-9))
-        specs[c].fail("the initial coordinates violate the constraint by " +
-                      format_significant(phi[row], 3) +
+      Eigen::Vector3d normal;
+      const double phi = dynamics::constraint_value(out.model, k, c, normal);
+      const double rate = normal.dot(dynamics::point_velocity(out.model, k, c.point));
+      if (!(std::abs(phi) <= 1e-9))
+        specs[i].fail("the initial coordinates violate the constraint by " +
+                      format_significant(phi, 3) +
                       " m (joints' 'initial' must put the point on its surface)");
-      if (!(std::abs(rate[row]) <= 1e-9))
-        specs[c].fail("the initial rates move the point off its surface at " +
-                      format_significant(rate[row], 3) + " m/s");
+      if (!(std::abs(rate) <= 1e-9))
+        specs[i].fail("the initial rates move the point off its surface at " +
+                      format_significant(rate, 3) + " m/s");
     }
   }
 };

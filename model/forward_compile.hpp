@@ -54,8 +54,8 @@
 //       surface_b: {body: ball, sphere: {centre_m: [0, 0, 0], radius_m: 0.1}, outward: -1}
 //                                  # or a spherical cap (outward -1: the lower cap)
 //     # The contact coordinates at the start are solved from the initial pose (which must make
-//     # the surfaces touch, to 1e-9 m); with a surface contact, point constraints beside it are
-//     # not checked at the start. Bilateral: the contact holds and may pull.
+//     # the surfaces touch, to 1e-9 m); their normal approach speed at the start is not checked.
+//     # Bilateral: the contact holds and may pull.
 //   simulation:                    # defaults for `jointload simulate` (its options override)
 //     {integrator: newmark, rho_infinity: 0.8, dt_s: 0.001, duration_s: 1,
 //      increment_tolerance: 1e-10, max_halvings: 6}     # integrator: newmark | generalized-alpha
