@@ -1,13 +1,15 @@
 // Wrapping paths (forces/wrapping.hpp): the cylinder against a hand-computed geodesic and an
 // optimality check; the ellipsoid against the great circle of a sphere, the ellipse arc of a
 // principal plane (quadrature) and the cylinder's helix on a long ellipsoid; length rates against
-// finite differences; Jet derivatives against the envelope directions.
+// finite differences; spheroids in general position against Clairaut's quadrature; Jet derivatives
+// against the envelope directions.
 #include "forces/wrapping.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "common/error.hpp"
@@ -215,6 +217,108 @@ TEST(EllipsoidWrap, LongEllipsoidAgainstTheCylinderHelix) {
   ASSERT_TRUE(cylinder_path.wraps && ellipsoid_path.wraps);
   EXPECT_NEAR(ellipsoid_path.length, cylinder_path.length, 1e-6 * cylinder_path.length);
   EXPECT_LT((ellipsoid_path.tangent_origin - cylinder_path.tangent_origin).norm(), 1e-6);
+}
+
+// Simpson's rule on [x0, x1] with n (even) intervals.
+template <typename F>
+double simpson(const F& f, double x0, double x1, int n) {
+  double sum = f(x0) + f(x1);
+  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * f(x0 + (x1 - x0) * i / n);
+  return sum * (x1 - x0) / n / 3.0;
+}
+
+TEST(EllipsoidWrap, SpheroidsAgainstClairautsQuadrature) {
+  // An independent numerical geodesic for a prolate and an oblate spheroid (radii a, a, c about
+  // z), in a general position (not a principal plane). On a surface of revolution every geodesic
+  // keeps Clairaut's constant h = (x x t) . e_z (= rho sin psi), and so does a straight line; the
+  // whole wrapped path therefore has one h, from either end segment. With the parametric latitude
+  // beta (rho = a cos beta, z = c sin beta) and no turning point on the way (h < rho), the geodesic
+  // from latitude beta1 to beta2 has length  int sqrt(a^2 sin^2 + c^2 cos^2) / sqrt(1 - h^2 /
+  // rho^2) dbeta  and sweeps the longitude  int h / rho^2 (the same integrand) dbeta  (Simpson,
+  // 20000 intervals). The shooting's path must agree in h at both ends, in the longitude its
+  // tangent points are apart, and in its surface length; its length derivatives must be the
+  // finite differences.
+  struct Case {
+    const char* name;
+    double a, c;
+    Vector3d p, q;
+  };
+  const Case cases[] = {
+      {"prolate", 0.008, 0.014, Vector3d(0.018, 0.004, 0.012), Vector3d(-0.015, 0.005, -0.011)},
+      {"oblate", 0.012, 0.007, Vector3d(0.017, -0.003, 0.010), Vector3d(-0.016, 0.006, -0.008)}};
+  // RK4 along the geodesic: the default 32 steps and 8 times as many, where the error must be
+  // ~8^4 times smaller (relative tolerance `tol` on the surface length, the end point's distance
+  // from the surface and Clairaut's constant).
+  std::mt19937 rng(23);
+  for (const auto& [steps, tol] : {std::pair{32, 1e-7}, std::pair{256, 1e-10}})
+    for (const Case& k : cases) {
+      WrapEllipsoid e;
+      e.radii = Vector3d(k.a, k.a, k.c);
+      e.steps = steps;
+      // Place the spheroid anywhere: the checks are made in its own frame.
+      const Eigen::Matrix3d r = random_rotation(rng);
+      const RigidPose<double> placed = pose(r, Vector3d(0.05, -0.02, 0.1));
+      EllipsoidWrapData data;
+      WrapPath<double> path;
+      ASSERT_EQ(wrap_ellipsoid(e, data, placed, Vector3d(placed.to_world(k.p)),
+                               Vector3d(placed.to_world(k.q)), path),
+                WrapStatus::kOk)
+          << k.name;
+      ASSERT_TRUE(path.wraps) << k.name;
+      const Vector3d t1 = placed.to_body(path.tangent_origin);
+      const Vector3d t2 = placed.to_body(path.tangent_insertion);
+      const Vector3d forward1 = -(r.transpose() * path.direction_origin);  // along the path at T1
+      const Vector3d forward2 = r.transpose() * path.direction_insertion;  // along the path at T2
+      // Tangent points on the surface, the end segments tangent to it.
+      for (const Vector3d& t : {t1, t2})
+        EXPECT_NEAR(std::pow(t.head<2>().norm() / k.a, 2) + std::pow(t[2] / k.c, 2), 1.0, tol);
+      const auto h_of = [](const Vector3d& x, const Vector3d& t) { return x.cross(t)[2]; };
+      const double h = h_of(t1, forward1);
+      EXPECT_NEAR(h_of(k.p, forward1), h, 1e-15) << k.name;  // the straight segment keeps h
+      EXPECT_NEAR(h_of(t2, forward2), h, tol * k.a) << k.name << ": Clairaut's constant";
+      const auto latitude = [&](const Vector3d& x) {
+        return std::atan2(x[2] / k.c, x.head<2>().norm() / k.a);
+      };
+      const double beta1 = latitude(t1), beta2 = latitude(t2);
+      const double rho_min = k.a * std::min(std::cos(beta1), std::cos(beta2));
+      ASSERT_LT(std::abs(h), 0.99 * rho_min) << k.name << ": no turning point on the way";
+      EXPECT_GT(forward1[2] * (beta2 - beta1), 0.0)
+          << k.name << ": the path heads to T2's latitude";
+      const auto speed = [&](double beta) {
+        const double rho = k.a * std::cos(beta);
+        return std::hypot(k.a * std::sin(beta), k.c * std::cos(beta)) /
+               std::sqrt(1.0 - h * h / (rho * rho));
+      };
+      const double lo = std::min(beta1, beta2), hi = std::max(beta1, beta2);
+      const double arc = simpson(speed, lo, hi, 20000);
+      const double sweep =
+          simpson([&](double beta) { return h / std::pow(k.a * std::cos(beta), 2) * speed(beta); },
+                  lo, hi, 20000);
+      double apart = std::atan2(t2[1], t2[0]) - std::atan2(t1[1], t1[0]);
+      apart = std::remainder(apart, 2.0 * kPi);
+      std::printf(
+          "%s, %d steps: surface %.10f mm (quadrature %.10f, relative error %.1e), "
+          "longitude %.10f rad (%.10f), h %.6f mm\n",
+          k.name, steps, path.surface_length * 1e3, arc * 1e3,
+          std::abs(path.surface_length / arc - 1.0), apart, sweep, h * 1e3);
+      EXPECT_NEAR(apart, sweep, 10.0 * tol) << k.name;
+      EXPECT_NEAR(path.surface_length, arc, tol * arc) << k.name;
+      EXPECT_NEAR(path.length, (k.p - t1).norm() + arc + (k.q - t2).norm(), tol * path.length)
+          << k.name;
+      // dL/dP and dL/dQ (the envelope directions) against central differences of the length.
+      for (int i = 0; i < 6; ++i) {
+        Vector3d p1 = k.p, p2 = k.p, q1 = k.q, q2 = k.q;
+        (i < 3 ? p1[i] : q1[i - 3]) += 1e-7;
+        (i < 3 ? p2[i] : q2[i - 3]) -= 1e-7;
+        WrapPath<double> plus, minus;
+        EllipsoidWrapData d1 = data, d2 = data;
+        ASSERT_EQ(wrap_ellipsoid(e, d1, kIdentity, p1, q1, plus), WrapStatus::kOk);
+        ASSERT_EQ(wrap_ellipsoid(e, d2, kIdentity, p2, q2, minus), WrapStatus::kOk);
+        const Vector3d direction =
+            r.transpose() * (i < 3 ? path.direction_origin : path.direction_insertion);
+        EXPECT_NEAR((plus.length - minus.length) / 2e-7, direction[i % 3], 1e-6) << k.name << i;
+      }
+    }
 }
 
 struct Motion {
