@@ -142,7 +142,21 @@ ElbowDescription read_elbow_description(const std::string& path) {
       }
       lig.zero_load_length = a;
     }
-    if (const auto w = l.optional("wrap_cylinder")) {
+    const auto cylinder = l.optional("wrap_cylinder");
+    const auto ellipsoid = l.optional("wrap_ellipsoid");
+    if (cylinder && ellipsoid)
+      ellipsoid->fail("a bundle wraps over one obstacle: give wrap_cylinder or wrap_ellipsoid");
+    if (ellipsoid) {
+      WrapData wrap;
+      wrap.shape = WrapShape::kEllipsoid;
+      wrap.body = read_body(ellipsoid->child("body"));
+      wrap.point = millimetres(ellipsoid->child("centre_mm"));
+      wrap.radii = millimetres(ellipsoid->child("radii_mm"));
+      if (!(wrap.radii.minCoeff() > 0.0))
+        ellipsoid->child("radii_mm").fail("expected positive radii");
+      lig.wrap = wrap;
+    }
+    if (const auto& w = cylinder) {
       WrapData wrap;
       wrap.body = read_body(w->child("body"));
       wrap.point = millimetres(w->child("point_mm"));

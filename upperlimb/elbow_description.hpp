@@ -55,12 +55,20 @@ struct Articulation {
   double clearance = 0.0;  // cavity radius - ball radius
 };
 
+// The obstacle a bundle wraps over (forces/wrapping.hpp), fixed on `body`: a cylinder
+// (`wrap_cylinder`: point on the axis, axis, radius, direction) or an ellipsoid (`wrap_ellipsoid`:
+// centre, principal radii along the body's X, Y, Z axes; the path wraps when the straight segment
+// passes through it, round the side it passes nearest).
+enum class WrapShape { kCylinder, kEllipsoid };
+
 struct WrapData {
   ElbowBody body = ElbowBody::kRadius;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
-  double radius = 0.0;
-  int direction = 0;
+  WrapShape shape = WrapShape::kCylinder;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // cylinder: on the axis; ellipsoid: centre
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  // cylinder
+  double radius = 0.0;                              // cylinder
+  int direction = 0;                                // cylinder
+  Eigen::Vector3d radii = Eigen::Vector3d::Zero();  // ellipsoid
 };
 
 struct LigamentData {

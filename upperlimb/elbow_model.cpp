@@ -241,12 +241,19 @@ ElbowModel build_elbow_model(const ElbowDescription& d, int specimen, const Elbo
     std::vector<BodyId> bodies{body_of(l.origin_body), body_of(l.insertion_body)};
     const bool wraps = variant.wrapping && l.wrap.has_value();
     if (wraps) {
-      forces::WrapCylinder c;
-      c.point = engine_point(l.wrap->body, l.wrap->point);
-      c.axis = l.wrap->axis;
-      c.radius = l.wrap->radius;
-      c.direction = l.wrap->direction;
-      g.obstacle = c;
+      if (l.wrap->shape == WrapShape::kEllipsoid) {
+        forces::WrapEllipsoid e;
+        e.center = engine_point(l.wrap->body, l.wrap->point);
+        e.radii = l.wrap->radii;
+        g.obstacle = e;
+      } else {
+        forces::WrapCylinder c;
+        c.point = engine_point(l.wrap->body, l.wrap->point);
+        c.axis = l.wrap->axis;
+        c.radius = l.wrap->radius;
+        c.direction = l.wrap->direction;
+        g.obstacle = c;
+      }
       g.obstacle_slot = 2;
       bodies.push_back(body_of(l.wrap->body));
     }

@@ -29,6 +29,18 @@
 #    notch margins; Morrey 2000, as cited by Rahman). Each bundle's insertion is then moved along
 #    the origin-insertion line so that at the initial flexion its length is
 #    zero_load_length (1 + ligament_law.reference_strain) (upperlimb/elbow_model.hpp);
+#  - LUCL wrapping: Rahman put small ellipsoids (diameter = ligament thickness) in series in each LUCL
+#    bundle, in frictionless contact with the radial cartilage; a taut chain of such beads sliding
+#    on the head settles on its shortest path, which is what the `wrap_ellipsoid` obstacle gives
+#    (forces/wrapping.hpp). The obstacle is the radial head under the LUCL: the head's sphere fit
+#    (11 mm) made slightly elliptical (10.5 mm anteroposterior, 11.5 mm lateral, as radial heads
+#    are), plus the annular ligament the LUCL runs over (~2 mm) and half the LUCL's own thickness
+#    (~1 mm): transverse radii 13.5 (Y) and 14.5 (Z) mm; along the shaft 12 mm, centred 8 mm
+#    distal of the head centre (the head and the neck the annular ligament holds). None of these
+#    numbers is in the documents. A cylinder is the other choice, e.g.
+#    `wrap_cylinder: {body: radius, point_mm: [0, 0, 0], axis: [1, 0, 0], radius_mm: 13.9, direction: 0}`
+#    (direction 0: only when the straight line cuts it; +1/-1: a fixed way round; being infinite
+#    it must leave the attachments, 14.0-14.4 mm from the radius axis, outside);
 #  - IOM and DRUJ: interosseous borders of radius and ulna 20 mm apart, distal oblique bundle and
 #    DRUJ only in specimens 2 and 3 (specimen 1's radius was cut 8 cm from its distal end and
 #    disarticulated from the DRUJ, Rahman 3.1); free length = the initial length, tension-only;
@@ -89,11 +101,11 @@ contact:
 # frame, insertions in the ulna frame (anatomical sites; see the placement rule above).
 ligaments:
   aLUCL: {origin_body: humerus, origin_mm: [0, -3, -14], insertion_body: ulna, insertion_mm: [-30, 6, -33], alpha_N_per_mm: 19.0, zero_load_length_mm: [28.3, 36.4, 34.2],
-          wrap_cylinder: {body: radius, point_mm: [0, 0, 0], axis: [1, 0, 0], radius_mm: 11.5, direction: 0}}
+          wrap_ellipsoid: {body: radius, centre_mm: [-8, 0, 0], radii_mm: [12, 13.5, 14.5]}}
   cLUCL: {origin_body: humerus, origin_mm: [1, 0, -14], insertion_body: ulna, insertion_mm: [-33, 9, -33], alpha_N_per_mm: 19.0, zero_load_length_mm: [29.8, 37.3, 36.7],
-          wrap_cylinder: {body: radius, point_mm: [0, 0, 0], axis: [1, 0, 0], radius_mm: 11.5, direction: 0}}
+          wrap_ellipsoid: {body: radius, centre_mm: [-8, 0, 0], radii_mm: [12, 13.5, 14.5]}}
   pLUCL: {origin_body: humerus, origin_mm: [2, 3, -14], insertion_body: ulna, insertion_mm: [-36, 12, -33], alpha_N_per_mm: 19.0, zero_load_length_mm: [34.3, 38.5, 38.8],
-          wrap_cylinder: {body: radius, point_mm: [0, 0, 0], axis: [1, 0, 0], radius_mm: 11.5, direction: 0}}
+          wrap_ellipsoid: {body: radius, centre_mm: [-8, 0, 0], radii_mm: [12, 13.5, 14.5]}}
   aMCL: {origin_body: humerus, origin_mm: [3, -2, 33], insertion_body: ulna, insertion_mm: [-20, -6, 4], alpha_N_per_mm: 24.1, zero_load_length_mm: [18.3, 25.1, 18.3]}
   cMCL: {origin_body: humerus, origin_mm: [4, 0, 33], insertion_body: ulna, insertion_mm: [-21, -3, 5], alpha_N_per_mm: 24.1, zero_load_length_mm: [19.2, 24.6, 18.0]}
   pMCL: {origin_body: humerus, origin_mm: [5, 2, 33], insertion_body: ulna, insertion_mm: [-22, 0, 6], alpha_N_per_mm: 24.1, zero_load_length_mm: [19.8, 23.6, 17.3]}

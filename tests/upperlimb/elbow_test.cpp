@@ -48,6 +48,71 @@ TEST(ElbowDescription, UnknownKeyIsAnErrorNamingIt) {
   std::filesystem::remove(path);
 }
 
+std::string bundled_with(const std::string& from, const std::string& to, const std::string& name) {
+  std::ifstream in(bundled());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at)) {
+    text.replace(at, from.size(), to);
+    at += to.size();
+  }
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(ElbowModel, LuclWrapsOverTheRadialHeadEllipsoidOrACylinder) {
+  // The bundled LUCL wraps over an ellipsoid on the radius; the same file with a 13.9 mm cylinder
+  // round the radius axis instead (an infinite cylinder must leave the attachments, 14.0-14.4 mm
+  // from the axis, outside). Both wrap at the start: the tensions exceed the straight bundle's, by
+  // different amounts.
+  const ElbowDescription d = read_elbow_description(bundled());
+  const std::string ellipsoid =
+      "wrap_ellipsoid: {body: radius, centre_mm: [-8, 0, 0], radii_mm: "
+      "[12, 13.5, 14.5]}";
+  const std::string cylinder_file = bundled_with(
+      ellipsoid,
+      "wrap_cylinder: {body: radius, point_mm: [0, 0, 0], axis: [1, 0, 0], radius_mm: 13.9, "
+      "direction: 0}",
+      "elbow_cylinder.yaml");
+  const ElbowDescription dc = read_elbow_description(cylinder_file);
+  std::filesystem::remove(cylinder_file);
+  ASSERT_EQ(d.ligaments[0].wrap->shape, WrapShape::kEllipsoid);
+  ASSERT_EQ(dc.ligaments[0].wrap->shape, WrapShape::kCylinder);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kElbowCoordinates);
+  const auto tension = [&](const ElbowDescription& desc, bool wrapping) {
+    ElbowVariant v;
+    v.wrapping = wrapping;
+    const ElbowModel m = build_elbow_model(desc, 1, v);
+    return dynamics::element_loads(m.model, zero, zero, 0.0);
+  };
+  const auto straight = tension(d, false), over_ellipsoid = tension(d, true),
+             over_cylinder = tension(dc, true);
+  const ElbowModel m = build_elbow_model(d, 1, {});
+  int lucl = 0;
+  for (std::size_t i = 0; i < m.elements.size(); ++i) {
+    if (m.elements[i].name.find("LUCL") == std::string::npos) continue;
+    ++lucl;
+    EXPECT_GT(over_ellipsoid[i].magnitude_N, straight[i].magnitude_N + 0.05) << m.elements[i].name;
+    EXPECT_GT(over_cylinder[i].magnitude_N, straight[i].magnitude_N + 1e-4) << m.elements[i].name;
+    EXPECT_GT(std::abs(over_cylinder[i].magnitude_N - over_ellipsoid[i].magnitude_N), 1e-3)
+        << m.elements[i].name;
+    std::printf(
+        "%s: tension straight %.4f N, over the ellipsoid %.4f N, over the cylinder %.4f N\n",
+        m.elements[i].name.c_str(), straight[i].magnitude_N, over_ellipsoid[i].magnitude_N,
+        over_cylinder[i].magnitude_N);
+  }
+  EXPECT_EQ(lucl, 3);
+  // One obstacle per bundle.
+  const std::string both = bundled_with(
+      ellipsoid,
+      ellipsoid +
+          ", wrap_cylinder: {body: radius, point_mm: [0, 0, 0], axis: [1, 0, 0], radius_mm: 13.9, "
+          "direction: 0}",
+      "elbow_both.yaml");
+  EXPECT_THROW(read_elbow_description(both), InputError);
+  std::filesystem::remove(both);
+}
+
 TEST(ElbowModel, PlacementGivesTheReferenceStrainAtTheStart) {
   const ElbowDescription d = read_elbow_description(bundled());
   for (int specimen : {1, 2, 3}) {
