@@ -1,6 +1,7 @@
 #include "upperlimb/elbow_description.hpp"
 
 #include <cmath>
+#include <filesystem>
 
 #include "common/error.hpp"
 #include "common/yaml_reader.hpp"
@@ -110,16 +111,32 @@ ElbowDescription read_elbow_description(const std::string& path) {
   for (const auto& [name, a] : contact.child("articulations").entries()) {
     Articulation art;
     art.name = name;
+    const auto mesh_file = [&](const YamlNode& node) {
+      std::filesystem::path file = node.text("file");
+      if (file.is_relative()) file = std::filesystem::path(path).parent_path() / file;
+      if (!std::filesystem::is_regular_file(file))
+        node.child("file").fail("no such mesh file: " + file.string());
+      return file.string();
+    };
     const YamlNode ball = a.child("ball");
     art.ball_body = read_body(ball.child("body"));
     art.ball_centre = millimetres(ball.child("centre_mm"));
     art.ball_radius = ball.positive("radius_mm") * kMm;
+    if (const auto shape = ball.optional("shape"))
+      if (shape->choice<bool>({{"sphere", false}, {"mesh", true}}))
+        art.ball_mesh_file = mesh_file(ball);
     const YamlNode cavity = a.child("cavity");
     art.cavity_body = read_body(cavity.child("body"));
-    art.bore = cavity.choice<bool>("shape", {{"sphere", false}, {"bore", true}});
-    art.cavity_centre = millimetres(cavity.child("centre_mm"));
-    if (art.bore) art.bore_axis = unit(cavity.child("axis"));
-    art.clearance = cavity.positive("clearance_mm") * kMm;
+    art.cavity_shape = cavity.choice<CavityShape>("shape", {{"sphere", CavityShape::kSphere},
+                                                            {"bore", CavityShape::kBore},
+                                                            {"mesh", CavityShape::kMesh}});
+    if (art.cavity_shape == CavityShape::kMesh) {
+      art.cavity_mesh_file = mesh_file(cavity);
+    } else {
+      art.cavity_centre = millimetres(cavity.child("centre_mm"));
+      if (art.cavity_shape == CavityShape::kBore) art.bore_axis = unit(cavity.child("axis"));
+      art.clearance = cavity.positive("clearance_mm") * kMm;
+    }
     if (art.cavity_body == art.ball_body) cavity.child("body").fail("ball and cavity on one bone");
     d.articulations.push_back(art);
   }

@@ -42,17 +42,26 @@ struct ContactLawData {
 
 // A ball (solid sphere) on one bone in a socket (spherical cavity) or bore (cylindrical cavity)
 // on another: the cartilage surfaces; the bone surfaces under them are the same shapes offset by
-// the cartilage thickness on each side (a bone-bone pair with the bone law).
+// the cartilage thickness on each side (a bone-bone pair with the bone law). Either surface may
+// instead be a triangle mesh (`shape: mesh`, `file:` an STL in the body frame, millimetres,
+// relative to the model file's folder; contact through FCL, dynamics/mesh_contact_element.hpp):
+// its bone surface is the mesh moved into its material along its vertex normals by the thickness.
+// A mesh ball keeps its sphere fit (centre, radius), which sizes an analytic cavity. The analytic
+// shapes remain the default.
+enum class CavityShape { kSphere, kBore, kMesh };
+
 struct Articulation {
   std::string name;
   ElbowBody ball_body = ElbowBody::kHumerus;
   Eigen::Vector3d ball_centre = Eigen::Vector3d::Zero();
-  double ball_radius = 0.0;
+  double ball_radius = 0.0;    // the ball's sphere fit
+  std::string ball_mesh_file;  // non-empty: the ball's surface is this mesh
   ElbowBody cavity_body = ElbowBody::kUlna;
-  bool bore = false;  // cylinder cavity (axis below) instead of a sphere
+  CavityShape cavity_shape = CavityShape::kSphere;
   Eigen::Vector3d cavity_centre = Eigen::Vector3d::Zero();
   Eigen::Vector3d bore_axis = Eigen::Vector3d::UnitX();
-  double clearance = 0.0;  // cavity radius - ball radius
+  double clearance = 0.0;        // cavity radius - ball radius (sphere, bore)
+  std::string cavity_mesh_file;  // kMesh
 };
 
 // The obstacle a bundle wraps over (forces/wrapping.hpp), fixed on `body`: a cylinder

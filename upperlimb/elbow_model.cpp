@@ -7,9 +7,11 @@
 
 #include "common/error.hpp"
 #include "dynamics/force_elements.hpp"
+#include "dynamics/mesh_contact_element.hpp"
 #include "forces/contact_law.hpp"
 #include "forces/ligament_law.hpp"
 #include "forces/spring.hpp"
+#include "forces/triangle_mesh.hpp"
 
 namespace jointload::upperlimb {
 
@@ -42,6 +44,19 @@ Matrix3d rotation_z(double angle) {
 forces::ContactLaw contact_law(const ContactLawData& d) {
   return forces::adams_impact_law(d.stiffness_N_per_mm_n, d.exponent, d.max_damping_N_s_per_mm,
                                   d.full_damping_depth_mm);
+}
+
+// A surface mesh from an STL in the bone's anatomical frame (mm), in the engine's body frame (at
+// the mass centre G), moved into its material by `inset` along its vertex normals (the bone
+// surface under a cartilage layer; elbow_description.hpp).
+forces::TriangleMesh engine_mesh(const std::string& file, const Vector3d& mass_centre,
+                                 double inset) {
+  const forces::TriangleMesh read = forces::read_stl(file, 1e-3);
+  std::vector<Vector3d> vertices(read.vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    vertices[i] = read.vertices[i] - mass_centre - inset * read.vertex_normals[i].normalized();
+  return forces::make_mesh(std::move(vertices), read.triangles,
+                           inset > 0.0 ? file + " (moved in by the cartilage thickness)" : file);
 }
 
 // The pose (N) of each bone at the start and the bone's engine frame (at G).
@@ -215,17 +230,37 @@ ElbowModel build_elbow_model(const ElbowDescription& d, int specimen, const Elbo
                          ": ball radius not larger than the cartilage thickness");
       const double cavity_radius = a.ball_radius + a.clearance + inset;
       forces::Surface cavity;
-      if (a.bore)
+      if (a.cavity_shape == CavityShape::kBore)
         cavity = forces::CylinderSurface{engine_point(a.cavity_body, a.cavity_centre), a.bore_axis,
                                          cavity_radius, forces::Side::kCavity};
       else
         cavity = forces::SphereSurface{engine_point(a.cavity_body, a.cavity_centre), cavity_radius,
                                        forces::Side::kCavity};
       const std::string name = a.name + (bone ? " (bone)" : " (cartilage)");
-      m.add_force_element(std::make_shared<dynamics::ContactElement>(
-          name, std::vector<BodyId>{body_of(a.ball_body), body_of(a.cavity_body)},
-          forces::make_contact_pair(ball, cavity, name),
-          contact_law(bone ? d.bone_law : d.cartilage_law)));
+      const forces::ContactLaw law = contact_law(bone ? d.bone_law : d.cartilage_law);
+      const BodyId ball_body = body_of(a.ball_body), cavity_body = body_of(a.cavity_body);
+      const auto mesh = [&](const std::string& file, ElbowBody b) {
+        return std::make_shared<const forces::MeshCollisionModel>(
+            engine_mesh(file, bone_of(b).mass_centre, inset));
+      };
+      const bool ball_mesh = !a.ball_mesh_file.empty();
+      const bool cavity_mesh = a.cavity_shape == CavityShape::kMesh;
+      if (ball_mesh && cavity_mesh)
+        m.add_force_element(std::make_shared<dynamics::MeshContactElement>(
+            name, std::vector<BodyId>{ball_body, cavity_body}, mesh(a.ball_mesh_file, a.ball_body),
+            mesh(a.cavity_mesh_file, a.cavity_body), law));
+      else if (ball_mesh)
+        m.add_force_element(std::make_shared<dynamics::MeshContactElement>(
+            name, std::vector<BodyId>{ball_body, cavity_body}, mesh(a.ball_mesh_file, a.ball_body),
+            cavity, law));
+      else if (cavity_mesh)
+        m.add_force_element(std::make_shared<dynamics::MeshContactElement>(
+            name, std::vector<BodyId>{cavity_body, ball_body},
+            mesh(a.cavity_mesh_file, a.cavity_body), forces::Surface(ball), law));
+      else
+        m.add_force_element(std::make_shared<dynamics::ContactElement>(
+            name, std::vector<BodyId>{ball_body, cavity_body},
+            forces::make_contact_pair(ball, cavity, name), law));
       out.elements.push_back(
           {name, bone ? ElementRole::kBoneContact : ElementRole::kCartilageContact, 0.0});
     }

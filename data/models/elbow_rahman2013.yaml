@@ -20,6 +20,10 @@
 #    spheres to both; no radii are printed); the radial fovea is a socket on the capitellum, the
 #    radial notch of the ulna with the annular ligament a bore holding the radial head rim (two
 #    balls 10 mm apart along the radius so the bore also holds the head's axis);
+#  - surfaces: a ball or cavity may be a triangle mesh instead (`shape: mesh, file: X.stl`, STL in
+#    the body frame in mm, relative to this file; contact through FCL; the bone under its cartilage
+#    is the mesh moved in along its vertex normals), e.g. the reconstructed capitellum mesh given
+#    as a comment at `humeroradial` below; the analytic shapes are the default;
 #  - cartilage: uniform thickness (Rahman's own simplification), 1 mm per side, the bone surfaces
 #    under it the same shapes offset by it (bone-bone pairs, Table 3.5 bone law);
 #  - ligament origins and insertion sites: anatomical descriptions (LUCL lateral epicondyle to the
@@ -88,6 +92,8 @@ contact:
       ball: {body: humerus, centre_mm: [0, 0, 25], radius_mm: 12.2}
       cavity: {body: ulna, shape: sphere, centre_mm: [0, 0, 5], clearance_mm: 0.1}
     humeroradial:
+      # Mesh alternative (reconstructed from this sphere fit, ../meshes/README.md):
+      # ball: {body: humerus, centre_mm: [0, 0, 0], radius_mm: 10.0, shape: mesh, file: ../meshes/capitellum_sphere_fit_r10mm.stl}
       ball: {body: humerus, centre_mm: [0, 0, 0], radius_mm: 10.0}
       cavity: {body: radius, shape: sphere, centre_mm: [0, 0, 0], clearance_mm: 0.1}
     radioulnar_proximal:

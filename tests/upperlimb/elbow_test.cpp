@@ -113,6 +113,70 @@ TEST(ElbowModel, LuclWrapsOverTheRadialHeadEllipsoidOrACylinder) {
   std::filesystem::remove(both);
 }
 
+TEST(ElbowModel, MeshCapitellumMatchesItsSphereFit) {
+  // The bundled reconstructed capitellum mesh (data/meshes, a 10 mm icosphere) in place of the
+  // humeroradial ball: the radial fovea is concentric with the capitellum at the start, so moving
+  // the radius by |o| presses the cartilage pair |o| - clearance deep and the bone pair |o| -
+  // clearance - 2 x thickness. The mesh pair's force must be the analytic pair's at a depth at
+  // most 2 |o| (1 - cos 4.73 deg) shallower (the icosphere's largest edge angle; the bound of
+  // tests/dynamics/mesh_contact_element_test.cpp), and never deeper.
+  const std::string sphere = "ball: {body: humerus, centre_mm: [0, 0, 0], radius_mm: 10.0}";
+  const std::string mesh_file = bundled_with(
+      "      " + sphere,
+      "      ball: {body: humerus, centre_mm: [0, 0, 0], radius_mm: 10.0, shape: mesh, file: " +
+          std::string(JOINTLOAD_SOURCE_DIR) + "/data/meshes/capitellum_sphere_fit_r10mm.stl}",
+      "elbow_mesh.yaml");
+  const ElbowDescription d = read_elbow_description(bundled());
+  const ElbowDescription dm = read_elbow_description(mesh_file);
+  std::filesystem::remove(mesh_file);
+  const ElbowModel analytic = build_elbow_model(d, 1, {});
+  const ElbowModel meshed = build_elbow_model(dm, 1, {});
+  int compared = 0;
+  for (double push : {0.0004, 0.0024}) {  // m: the cartilage pair, then also the bone pair
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(kElbowCoordinates);
+    q.segment<3>(5) = push * Eigen::Vector3d(0.6, -0.48, 0.64);  // the radius's translation
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kElbowCoordinates);
+    const auto exact = dynamics::element_loads(analytic.model, q, zero, 0.0);
+    const auto faceted = dynamics::element_loads(meshed.model, q, zero, 0.0);
+    for (std::size_t i = 0; i < analytic.elements.size(); ++i) {
+      const std::string& name = analytic.elements[i].name;
+      if (name.rfind("humeroradial", 0) != 0) {
+        EXPECT_NEAR(faceted[i].magnitude_N, exact[i].magnitude_N, 1e-12) << name;  // unchanged
+        continue;
+      }
+      const bool bone = analytic.elements[i].role == ElementRole::kBoneContact;
+      const double depth = push - 0.0001 - (bone ? 0.002 : 0.0);
+      if (depth <= 0.0) {
+        EXPECT_EQ(faceted[i].magnitude_N, 0.0) << name;
+        continue;
+      }
+      const double band = 2.0 * push * (1.0 - std::cos(4.73 * M_PI / 180.0));
+      const double k = bone ? 500e3 * std::pow(1e3, 0.5) : 200e3 * std::pow(1e3, 0.5);
+      ASSERT_NEAR(exact[i].magnitude_N, k * std::pow(depth, 1.5), 1e-9 * exact[i].magnitude_N)
+          << name << " (the analytic pair: Table 3.5's law)";
+      EXPECT_LE(faceted[i].magnitude_N, exact[i].magnitude_N * (1.0 + 1e-9)) << name;
+      EXPECT_GE(faceted[i].magnitude_N, k * std::pow(depth - band, 1.5)) << name;
+      std::printf("%s, radius moved %.1f mm: analytic %.4f N, mesh %.4f N\n", name.c_str(),
+                  push * 1e3, exact[i].magnitude_N, faceted[i].magnitude_N);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 3);  // cartilage twice, bone once
+  // A missing mesh file is named.
+  const std::string missing = bundled_with(
+      "      " + sphere,
+      "      ball: {body: humerus, centre_mm: [0, 0, 0], radius_mm: 10.0, shape: mesh, file: "
+      "no_such_capitellum.stl}",
+      "elbow_missing_mesh.yaml");
+  try {
+    read_elbow_description(missing);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_capitellum.stl"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(missing);
+}
+
 TEST(ElbowModel, PlacementGivesTheReferenceStrainAtTheStart) {
   const ElbowDescription d = read_elbow_description(bundled());
   for (int specimen : {1, 2, 3}) {
