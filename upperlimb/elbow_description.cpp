@@ -101,6 +101,8 @@ ElbowDescription read_elbow_description(const std::string& path) {
   const YamlNode ligament_law = root.child("ligament_law");
   d.ligament_reference_strain = ligament_law.non_negative("reference_strain");
   d.toe_strain = ligament_law.non_negative("toe_strain");
+  if (const auto linear = ligament_law.optional("linear_variant_toe_strain"))
+    d.linear_variant_toe_strain = ligament_law.non_negative("linear_variant_toe_strain");
   d.ligament_damping_N_s_per_m = ligament_law.non_negative("damping_N_s_per_mm") * 1e3;
   d.damping_ramp_strain = ligament_law.non_negative("damping_ramp_strain");
 

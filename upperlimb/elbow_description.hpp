@@ -116,6 +116,9 @@ struct ElbowDescription {
   double gravity = 9.81;
   double ligament_reference_strain = 0.0;  // strain of each bundle at the initial posture
   double toe_strain = 0.03;
+  // eps_l of the linear-ligament variant: Rahman's 3e-11 unless the file sets
+  // ligament_law.linear_variant_toe_strain (a wider toe smooths the kink at the slack length).
+  double linear_variant_toe_strain = 3e-11;
   double ligament_damping_N_s_per_m = 0.0;
   double damping_ramp_strain = 0.0;  // damping brought in over strain 0..this once taut
   double cartilage_thickness = 0.0;  // on each side

@@ -267,7 +267,7 @@ ElbowModel build_elbow_model(const ElbowDescription& d, int specimen, const Elbo
   }
 
   // Ligaments.
-  const double toe = variant.toe_region ? d.toe_strain : forces::kRahmanLinearToeStrain;
+  const double toe = variant.toe_region ? d.toe_strain : d.linear_variant_toe_strain;
   for (const LigamentData& l : d.ligaments) {
     const Vector3d p = world_point(l.origin_body, l.origin);
     Vector3d insertion = l.insertion;

@@ -74,7 +74,11 @@ tester:
   gravity_m_per_s2: 9.81
 
 ligament_law:
-  toe_strain: 0.03            # eps_l (Rahman eq. 3-1, 3-2); the linear variant uses 3e-11
+  toe_strain: 0.03            # eps_l (Rahman eq. 3-1, 3-2)
+  linear_variant_toe_strain: 1.0e-4  # eps_l of the linear variant. Rahman: 3e-11, a kink at the
+                              # slack length on which Newton cycles (specimens 1 and 3 without
+                              # wrapping did not converge); 1e-4 rounds it over 0.0002 strain
+                              # (6 um on a 30 mm bundle), linear beyond
   damping_N_s_per_mm: 0.5    # in every spring element: ligaments, IOM, DRUJ, triceps (Rahman 3.2)
   damping_ramp_strain: 0.001  # damping brought in over strain 0..0.001 once taut (not in Rahman;
                               # a sharp onset is a jump Newton cannot step across)
