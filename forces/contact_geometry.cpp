@@ -110,6 +110,29 @@ bool supported(const Surface& a, const Surface& b) {
 
 }  // namespace
 
+PolynomialSurface moved_surface(const PolynomialSurface& s, const Eigen::Vector3d& offset) {
+  const double du = offset[s.u_axis], dv = offset[s.v_axis];
+  const auto binomial = [](int n, int k) {
+    double c = 1.0;
+    for (int i = 1; i <= k; ++i) c = c * (n - k + i) / i;
+    return c;
+  };
+  PolynomialSurface out = s;
+  out.a = {};
+  for (int p = 0; p <= s.degree; ++p)
+    for (int q = 0; p + q <= s.degree; ++q)
+      for (int i = 0; i <= p; ++i)
+        for (int j = 0; j <= q; ++j)
+          out.a[i][j] += s.a[p][q] * binomial(p, i) * std::pow(-du, p - i) * binomial(q, j) *
+                         std::pow(-dv, q - j);
+  out.a[0][0] += offset[s.height_axis];
+  out.u_min += du;
+  out.u_max += du;
+  out.v_min += dv;
+  out.v_max += dv;
+  return out;
+}
+
 ContactPairModel make_contact_pair(const Surface& a, const Surface& b, const std::string& what,
                                    const ContactSolveOptions& options) {
   validate_surface(a, what + ": surface A (" + surface_name(a) + ")");

@@ -114,6 +114,11 @@ PolynomialSurface polynomial_surface(const std::vector<double>& coefficients, in
                                      int u_axis, int v_axis, double outward, double metres_per_unit,
                                      const std::string& what);
 
+// The same surface translated by `offset` (body frame, m): h = f(u, v) re-expanded about the
+// moved origin, g(u, v) = f(u - du, v - dv) + dh (binomially, exact), the patch bounds moved with
+// it.
+PolynomialSurface moved_surface(const PolynomialSurface& surface, const Eigen::Vector3d& offset);
+
 using Surface = std::variant<SphereSurface, PlaneSurface, CylinderSurface, PolynomialSurface>;
 const char* surface_name(const Surface& surface);
 

@@ -129,11 +129,41 @@ ElbowDescription read_elbow_description(const std::string& path) {
         art.ball_mesh_file = mesh_file(ball);
     const YamlNode cavity = a.child("cavity");
     art.cavity_body = read_body(cavity.child("body"));
-    art.cavity_shape = cavity.choice<CavityShape>("shape", {{"sphere", CavityShape::kSphere},
-                                                            {"bore", CavityShape::kBore},
-                                                            {"mesh", CavityShape::kMesh}});
+    art.cavity_shape =
+        cavity.choice<CavityShape>("shape", {{"sphere", CavityShape::kSphere},
+                                             {"bore", CavityShape::kBore},
+                                             {"mesh", CavityShape::kMesh},
+                                             {"polynomial", CavityShape::kPolynomial}});
     if (art.cavity_shape == CavityShape::kMesh) {
       art.cavity_mesh_file = mesh_file(cavity);
+    } else if (art.cavity_shape == CavityShape::kPolynomial) {
+      const double unit_m =
+          cavity.choice<double>("units", {{"cm", 0.01}, {"mm", 1e-3}, {"m", 1.0}});
+      const auto axis = [&](const std::string& key) {
+        const long i = cavity.integer(key);
+        if (i < 0 || i > 2) cavity.child(key).fail("expected 0, 1 or 2 (body X, Y, Z)");
+        return static_cast<int>(i);
+      };
+      const long outward = cavity.integer("outward");
+      if (outward != 1 && outward != -1) cavity.child("outward").fail("expected +1 or -1");
+      try {
+        art.cavity_polynomial = forces::polynomial_surface(
+            cavity.numbers("coefficients"), axis("height_axis"), axis("u_axis"), axis("v_axis"),
+            static_cast<double>(outward), unit_m, "coefficients");
+      } catch (const InputError& e) {
+        cavity.child("coefficients").fail(e.what());
+      }
+      art.cavity_polynomial.a[0][0] += cavity.number("height_offset_mm") * kMm;
+      const auto range = [&](const std::string& key, double& lo, double& hi) {
+        if (const auto r = cavity.optional(key)) {
+          const std::vector<double> v = r->numbers();
+          if (v.size() != 2 || !(v[0] < v[1])) r->fail("expected [minimum, maximum]");
+          lo = v[0] * kMm;
+          hi = v[1] * kMm;
+        }
+      };
+      range("u_range_mm", art.cavity_polynomial.u_min, art.cavity_polynomial.u_max);
+      range("v_range_mm", art.cavity_polynomial.v_min, art.cavity_polynomial.v_max);
     } else {
       art.cavity_centre = millimetres(cavity.child("centre_mm"));
       if (art.cavity_shape == CavityShape::kBore) art.bore_axis = unit(cavity.child("axis"));

@@ -24,6 +24,8 @@
 
 #include <Eigen/Core>
 
+#include "forces/contact_geometry.hpp"
+
 namespace jointload::upperlimb {
 
 enum class ElbowBody { kHumerus, kUlna, kRadius };
@@ -46,9 +48,15 @@ struct ContactLawData {
 // instead be a triangle mesh (`shape: mesh`, `file:` an STL in the body frame, millimetres,
 // relative to the model file's folder; contact through FCL, dynamics/mesh_contact_element.hpp):
 // its bone surface is the mesh moved into its material along its vertex normals by the thickness.
-// A mesh ball keeps its sphere fit (centre, radius), which sizes an analytic cavity. The analytic
-// shapes remain the default.
-enum class CavityShape { kSphere, kBore, kMesh };
+// A mesh ball keeps its sphere fit (centre, radius), which sizes an analytic cavity. The cavity may
+// also be a bivariate polynomial height field (`shape: polynomial`: Engin & Moeinzadeh 1982 eq. 1,
+// forces/contact_geometry.hpp: `coefficients` in table order in `units` (cm, mm or m),
+// `height_axis`, `u_axis`, `v_axis` (0, 1, 2 = body X, Y, Z), `outward` (+1: the bone lies at
+// h < f), `height_offset_mm` added to f (its placement along the height axis) and an optional
+// patch `u_range_mm`, `v_range_mm`); its bone surface is the field moved by the cartilage
+// thickness along the height axis into the bone (a normal offset only where the patch is flat).
+// The analytic shapes remain the default.
+enum class CavityShape { kSphere, kBore, kMesh, kPolynomial };
 
 struct Articulation {
   std::string name;
@@ -60,8 +68,9 @@ struct Articulation {
   CavityShape cavity_shape = CavityShape::kSphere;
   Eigen::Vector3d cavity_centre = Eigen::Vector3d::Zero();
   Eigen::Vector3d bore_axis = Eigen::Vector3d::UnitX();
-  double clearance = 0.0;        // cavity radius - ball radius (sphere, bore)
-  std::string cavity_mesh_file;  // kMesh
+  double clearance = 0.0;                       // cavity radius - ball radius (sphere, bore)
+  std::string cavity_mesh_file;                 // kMesh
+  forces::PolynomialSurface cavity_polynomial;  // kPolynomial, body frame (SI, offset applied)
 };
 
 // The obstacle a bundle wraps over (forces/wrapping.hpp), fixed on `body`: a cylinder

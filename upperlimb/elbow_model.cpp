@@ -253,7 +253,15 @@ ElbowModel build_elbow_model(const ElbowDescription& d, int specimen, const Elbo
         m.add_force_element(std::make_shared<dynamics::MeshContactElement>(
             name, std::vector<BodyId>{ball_body, cavity_body}, mesh(a.ball_mesh_file, a.ball_body),
             cavity, law));
-      else if (cavity_mesh)
+      else if (a.cavity_shape == CavityShape::kPolynomial) {
+        // The bone under the cartilage: the field moved into the bone along its height axis.
+        forces::PolynomialSurface patch = a.cavity_polynomial;
+        patch.a[0][0] -= patch.outward * inset;
+        patch = forces::moved_surface(patch, -bone_of(a.cavity_body).mass_centre);  // engine frame
+        m.add_force_element(std::make_shared<dynamics::ContactElement>(
+            name, std::vector<BodyId>{cavity_body, ball_body},
+            forces::make_contact_pair(patch, ball, name), law));
+      } else if (cavity_mesh)
         m.add_force_element(std::make_shared<dynamics::MeshContactElement>(
             name, std::vector<BodyId>{cavity_body, ball_body},
             mesh(a.cavity_mesh_file, a.cavity_body), forces::Surface(ball), law));

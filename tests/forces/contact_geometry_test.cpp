@@ -414,5 +414,24 @@ TEST(ContactGeometry, WarmStartConvergesInFewIterations) {
   EXPECT_LT(data.iterations, cold) << cold;
 }
 
+TEST(PolynomialSurface, MovedSurfaceIsTheSameSurfaceTranslated) {
+  // A cubic patch (Engin's y = f(x, z) axes) moved by (dx, dy, dz): every point of the original,
+  // moved, lies on the moved field, and the patch bounds move along.
+  const PolynomialSurface s = polynomial_surface(
+      {0.3, -0.2, 0.5, 0.1, 0.4, -0.3, 0.2, 0.05, -0.1, 0.25}, 1, 0, 2, 1.0, 0.01, "cubic");
+  PolynomialSurface bounded = s;
+  bounded.u_min = -0.02;
+  bounded.u_max = 0.03;
+  const Eigen::Vector3d offset(0.011, -0.004, 0.007);
+  const PolynomialSurface m = moved_surface(bounded, offset);
+  for (double u : {-0.02, -0.005, 0.013, 0.03})
+    for (double v : {-0.01, 0.0, 0.02}) {
+      const Eigen::Vector3d moved = surface_point(s, u, v) + offset;
+      EXPECT_NEAR(evaluate(m, moved[0], moved[2]).f, moved[1], 1e-15) << u << " " << v;
+    }
+  EXPECT_DOUBLE_EQ(m.u_min, -0.02 + 0.011);
+  EXPECT_DOUBLE_EQ(m.u_max, 0.03 + 0.011);
+}
+
 }  // namespace
 }  // namespace jointload::forces

@@ -177,6 +177,60 @@ TEST(ElbowModel, MeshCapitellumMatchesItsSphereFit) {
   std::filesystem::remove(missing);
 }
 
+TEST(ElbowModel, PolynomialFoveaMatchesTheSphericalSocketAtItsApex) {
+  // The radial fovea as Engin's kind of surface: the osculating paraboloid of the bundled
+  // spherical socket (R = 10.1 mm about the radial head centre), x = -R + (y^2 + z^2) / (2 R) in
+  // the radius frame, bone at x < f. Pushing the radius along its own axis towards the capitellum
+  // by s, both surfaces are first touched at their common apex: the cartilage pair is s - 0.1 mm
+  // deep and the bone pair (field moved 1 mm into the bone; sphere 11.1 mm vs ball 9 mm) s -
+  // 2.1 mm, for the paraboloid and the sphere alike, with Table 3.5's law.
+  const double r = 10.1;
+  const std::string sphere =
+      "cavity: {body: radius, shape: sphere, centre_mm: [0, 0, 0], clearance_mm: 0.1}";
+  const std::string patch =
+      "cavity: {body: radius, shape: polynomial, units: mm, height_axis: 0, u_axis: 1, v_axis: 2, "
+      "outward: 1, coefficients: [" +
+      std::to_string(-r) + ", 0, " + std::to_string(0.5 / r) + ", 0, 0, " +
+      std::to_string(0.5 / r) + "], height_offset_mm: 0, u_range_mm: [-6, 6], v_range_mm: [-6, 6]}";
+  const std::string file = bundled_with(sphere, patch, "elbow_polynomial.yaml");
+  const ElbowDescription d = read_elbow_description(bundled());
+  const ElbowDescription dp = read_elbow_description(file);
+  std::filesystem::remove(file);
+  ASSERT_EQ(dp.articulations[2].cavity_shape, CavityShape::kPolynomial);
+  const ElbowModel analytic = build_elbow_model(d, 1, {});
+  const ElbowModel fitted = build_elbow_model(dp, 1, {});
+  // The radius's free joint translates in the joint's frame, the radius's axes at the start
+  // (elbow_model.cpp: parent_orientation): its X axis is the radius axis.
+  const Eigen::Vector3d radius_axis = Eigen::Vector3d::UnitX();
+  int compared = 0;
+  for (double push : {0.0004, 0.0024}) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(kElbowCoordinates);
+    q.segment<3>(5) = push * radius_axis;
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kElbowCoordinates);
+    const auto exact = dynamics::element_loads(analytic.model, q, zero, 0.0);
+    const auto field = dynamics::element_loads(fitted.model, q, zero, 0.0);
+    for (std::size_t i = 0; i < analytic.elements.size(); ++i) {
+      const std::string& name = analytic.elements[i].name;
+      if (name.rfind("humeroradial", 0) != 0) continue;
+      const bool bone = analytic.elements[i].role == ElementRole::kBoneContact;
+      const double depth = push - 0.0001 - (bone ? 0.002 : 0.0);
+      const double k = (bone ? 500e3 : 200e3) * std::sqrt(1e3);
+      if (depth <= 0.0) {
+        EXPECT_EQ(field[i].magnitude_N, 0.0) << name;
+        continue;
+      }
+      EXPECT_NEAR(exact[i].magnitude_N, k * std::pow(depth, 1.5), 1e-6 * exact[i].magnitude_N)
+          << name;
+      EXPECT_NEAR(field[i].magnitude_N, k * std::pow(depth, 1.5), 1e-6 * exact[i].magnitude_N)
+          << name;
+      std::printf("%s, radius pushed %.1f mm along its axis: sphere %.4f N, paraboloid %.4f N\n",
+                  name.c_str(), push * 1e3, exact[i].magnitude_N, field[i].magnitude_N);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 3);
+}
+
 TEST(ElbowModel, PlacementGivesTheReferenceStrainAtTheStart) {
   const ElbowDescription d = read_elbow_description(bundled());
   for (int specimen : {1, 2, 3}) {
