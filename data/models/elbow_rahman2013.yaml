@@ -96,7 +96,8 @@ contact:
       ball: {body: humerus, centre_mm: [0, 0, 25], radius_mm: 12.2}
       cavity: {body: ulna, shape: sphere, centre_mm: [0, 0, 5], clearance_mm: 0.1}
     humeroradial:
-      # Mesh alternative (reconstructed from this sphere fit, ../meshes/README.md):
+      # Mesh alternative (reconstructed from this sphere fit, ../meshes/README.md; contact pairs
+      # are tested, but the protocol with it does not converge: see that README):
       # ball: {body: humerus, centre_mm: [0, 0, 0], radius_mm: 10.0, shape: mesh, file: ../meshes/capitellum_sphere_fit_r10mm.stl}
       ball: {body: humerus, centre_mm: [0, 0, 0], radius_mm: 10.0}
       cavity: {body: radius, shape: sphere, centre_mm: [0, 0, 0], clearance_mm: 0.1}
