@@ -1,6 +1,7 @@
 #include "upperlimb/elbow_description.hpp"
 
 #include <cmath>
+#include <filesystem>
 
 #include "common/error.hpp"
 #include "common/yaml_reader.hpp"
@@ -100,6 +101,8 @@ ElbowDescription read_elbow_description(const std::string& path) {
   const YamlNode ligament_law = root.child("ligament_law");
   d.ligament_reference_strain = ligament_law.non_negative("reference_strain");
   d.toe_strain = ligament_law.non_negative("toe_strain");
+  if (const auto linear = ligament_law.optional("linear_variant_toe_strain"))
+    d.linear_variant_toe_strain = ligament_law.non_negative("linear_variant_toe_strain");
   d.ligament_damping_N_s_per_m = ligament_law.non_negative("damping_N_s_per_mm") * 1e3;
   d.damping_ramp_strain = ligament_law.non_negative("damping_ramp_strain");
 
@@ -110,16 +113,62 @@ ElbowDescription read_elbow_description(const std::string& path) {
   for (const auto& [name, a] : contact.child("articulations").entries()) {
     Articulation art;
     art.name = name;
+    const auto mesh_file = [&](const YamlNode& node) {
+      std::filesystem::path file = node.text("file");
+      if (file.is_relative()) file = std::filesystem::path(path).parent_path() / file;
+      if (!std::filesystem::is_regular_file(file))
+        node.child("file").fail("no such mesh file: " + file.string());
+      return file.string();
+    };
     const YamlNode ball = a.child("ball");
     art.ball_body = read_body(ball.child("body"));
     art.ball_centre = millimetres(ball.child("centre_mm"));
     art.ball_radius = ball.positive("radius_mm") * kMm;
+    if (const auto shape = ball.optional("shape"))
+      if (shape->choice<bool>({{"sphere", false}, {"mesh", true}}))
+        art.ball_mesh_file = mesh_file(ball);
     const YamlNode cavity = a.child("cavity");
     art.cavity_body = read_body(cavity.child("body"));
-    art.bore = cavity.choice<bool>("shape", {{"sphere", false}, {"bore", true}});
-    art.cavity_centre = millimetres(cavity.child("centre_mm"));
-    if (art.bore) art.bore_axis = unit(cavity.child("axis"));
-    art.clearance = cavity.positive("clearance_mm") * kMm;
+    art.cavity_shape =
+        cavity.choice<CavityShape>("shape", {{"sphere", CavityShape::kSphere},
+                                             {"bore", CavityShape::kBore},
+                                             {"mesh", CavityShape::kMesh},
+                                             {"polynomial", CavityShape::kPolynomial}});
+    if (art.cavity_shape == CavityShape::kMesh) {
+      art.cavity_mesh_file = mesh_file(cavity);
+    } else if (art.cavity_shape == CavityShape::kPolynomial) {
+      const double unit_m =
+          cavity.choice<double>("units", {{"cm", 0.01}, {"mm", 1e-3}, {"m", 1.0}});
+      const auto axis = [&](const std::string& key) {
+        const long i = cavity.integer(key);
+        if (i < 0 || i > 2) cavity.child(key).fail("expected 0, 1 or 2 (body X, Y, Z)");
+        return static_cast<int>(i);
+      };
+      const long outward = cavity.integer("outward");
+      if (outward != 1 && outward != -1) cavity.child("outward").fail("expected +1 or -1");
+      try {
+        art.cavity_polynomial = forces::polynomial_surface(
+            cavity.numbers("coefficients"), axis("height_axis"), axis("u_axis"), axis("v_axis"),
+            static_cast<double>(outward), unit_m, "coefficients");
+      } catch (const InputError& e) {
+        cavity.child("coefficients").fail(e.what());
+      }
+      art.cavity_polynomial.a[0][0] += cavity.number("height_offset_mm") * kMm;
+      const auto range = [&](const std::string& key, double& lo, double& hi) {
+        if (const auto r = cavity.optional(key)) {
+          const std::vector<double> v = r->numbers();
+          if (v.size() != 2 || !(v[0] < v[1])) r->fail("expected [minimum, maximum]");
+          lo = v[0] * kMm;
+          hi = v[1] * kMm;
+        }
+      };
+      range("u_range_mm", art.cavity_polynomial.u_min, art.cavity_polynomial.u_max);
+      range("v_range_mm", art.cavity_polynomial.v_min, art.cavity_polynomial.v_max);
+    } else {
+      art.cavity_centre = millimetres(cavity.child("centre_mm"));
+      if (art.cavity_shape == CavityShape::kBore) art.bore_axis = unit(cavity.child("axis"));
+      art.clearance = cavity.positive("clearance_mm") * kMm;
+    }
     if (art.cavity_body == art.ball_body) cavity.child("body").fail("ball and cavity on one bone");
     d.articulations.push_back(art);
   }
@@ -142,7 +191,21 @@ ElbowDescription read_elbow_description(const std::string& path) {
       }
       lig.zero_load_length = a;
     }
-    if (const auto w = l.optional("wrap_cylinder")) {
+    const auto cylinder = l.optional("wrap_cylinder");
+    const auto ellipsoid = l.optional("wrap_ellipsoid");
+    if (cylinder && ellipsoid)
+      ellipsoid->fail("a bundle wraps over one obstacle: give wrap_cylinder or wrap_ellipsoid");
+    if (ellipsoid) {
+      WrapData wrap;
+      wrap.shape = WrapShape::kEllipsoid;
+      wrap.body = read_body(ellipsoid->child("body"));
+      wrap.point = millimetres(ellipsoid->child("centre_mm"));
+      wrap.radii = millimetres(ellipsoid->child("radii_mm"));
+      if (!(wrap.radii.minCoeff() > 0.0))
+        ellipsoid->child("radii_mm").fail("expected positive radii");
+      lig.wrap = wrap;
+    }
+    if (const auto& w = cylinder) {
       WrapData wrap;
       wrap.body = read_body(w->child("body"));
       wrap.point = millimetres(w->child("point_mm"));

@@ -24,6 +24,8 @@
 
 #include <Eigen/Core>
 
+#include "forces/contact_geometry.hpp"
+
 namespace jointload::upperlimb {
 
 enum class ElbowBody { kHumerus, kUlna, kRadius };
@@ -42,25 +44,49 @@ struct ContactLawData {
 
 // A ball (solid sphere) on one bone in a socket (spherical cavity) or bore (cylindrical cavity)
 // on another: the cartilage surfaces; the bone surfaces under them are the same shapes offset by
-// the cartilage thickness on each side (a bone-bone pair with the bone law).
+// the cartilage thickness on each side (a bone-bone pair with the bone law). Either surface may
+// instead be a triangle mesh (`shape: mesh`, `file:` an STL in the body frame, millimetres,
+// relative to the model file's folder; contact through FCL, dynamics/mesh_contact_element.hpp):
+// its bone surface is the mesh moved into its material along its vertex normals by the thickness.
+// A mesh ball keeps its sphere fit (centre, radius), which sizes an analytic cavity. The cavity may
+// also be a bivariate polynomial height field (`shape: polynomial`: Engin & Moeinzadeh 1982 eq. 1,
+// forces/contact_geometry.hpp: `coefficients` in table order in `units` (cm, mm or m),
+// `height_axis`, `u_axis`, `v_axis` (0, 1, 2 = body X, Y, Z), `outward` (+1: the bone lies at
+// h < f), `height_offset_mm` added to f (its placement along the height axis) and an optional
+// patch `u_range_mm`, `v_range_mm`); its bone surface is the field moved by the cartilage
+// thickness along the height axis into the bone (a normal offset only where the patch is flat).
+// The analytic shapes remain the default.
+enum class CavityShape { kSphere, kBore, kMesh, kPolynomial };
+
 struct Articulation {
   std::string name;
   ElbowBody ball_body = ElbowBody::kHumerus;
   Eigen::Vector3d ball_centre = Eigen::Vector3d::Zero();
-  double ball_radius = 0.0;
+  double ball_radius = 0.0;    // the ball's sphere fit
+  std::string ball_mesh_file;  // non-empty: the ball's surface is this mesh
   ElbowBody cavity_body = ElbowBody::kUlna;
-  bool bore = false;  // cylinder cavity (axis below) instead of a sphere
+  CavityShape cavity_shape = CavityShape::kSphere;
   Eigen::Vector3d cavity_centre = Eigen::Vector3d::Zero();
   Eigen::Vector3d bore_axis = Eigen::Vector3d::UnitX();
-  double clearance = 0.0;  // cavity radius - ball radius
+  double clearance = 0.0;                       // cavity radius - ball radius (sphere, bore)
+  std::string cavity_mesh_file;                 // kMesh
+  forces::PolynomialSurface cavity_polynomial;  // kPolynomial, body frame (SI, offset applied)
 };
+
+// The obstacle a bundle wraps over (forces/wrapping.hpp), fixed on `body`: a cylinder
+// (`wrap_cylinder`: point on the axis, axis, radius, direction) or an ellipsoid (`wrap_ellipsoid`:
+// centre, principal radii along the body's X, Y, Z axes; the path wraps when the straight segment
+// passes through it, round the side it passes nearest).
+enum class WrapShape { kCylinder, kEllipsoid };
 
 struct WrapData {
   ElbowBody body = ElbowBody::kRadius;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
-  double radius = 0.0;
-  int direction = 0;
+  WrapShape shape = WrapShape::kCylinder;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // cylinder: on the axis; ellipsoid: centre
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  // cylinder
+  double radius = 0.0;                              // cylinder
+  int direction = 0;                                // cylinder
+  Eigen::Vector3d radii = Eigen::Vector3d::Zero();  // ellipsoid
 };
 
 struct LigamentData {
@@ -99,6 +125,9 @@ struct ElbowDescription {
   double gravity = 9.81;
   double ligament_reference_strain = 0.0;  // strain of each bundle at the initial posture
   double toe_strain = 0.03;
+  // eps_l of the linear-ligament variant: Rahman's 3e-11 unless the file sets
+  // ligament_law.linear_variant_toe_strain (a wider toe smooths the kink at the slack length).
+  double linear_variant_toe_strain = 3e-11;
   double ligament_damping_N_s_per_m = 0.0;
   double damping_ramp_strain = 0.0;  // damping brought in over strain 0..this once taut
   double cartilage_thickness = 0.0;  // on each side
