@@ -45,7 +45,12 @@ SolveStatus solve(const Model& model, Data& data, const SolveOptions& options) {
   const int unknown_count = model.unknown_count();
   const SystemMatrix& a = data.system_matrix;
   const SpeedVector& b = data.system_rhs;
-  if (!a.allFinite() || !b.allFinite()) {
+  // A finite sum of squares means every entry is finite (NaN and infinity propagate), so the
+  // entry-by-entry check runs only when the sums are not finite (a NaN, an infinity, or an
+  // overflow of the squares). The sums are the norms the residual test needs below.
+  const double a_squared_norm = a.squaredNorm();
+  const double b_squared_norm = b.squaredNorm();
+  if (!std::isfinite(a_squared_norm + b_squared_norm) && (!a.allFinite() || !b.allFinite())) {
     status.code = SolveCode::NonFinite;
     data.unknowns.setConstant(unknown_count, std::numeric_limits<double>::quiet_NaN());
     return status;
@@ -72,7 +77,7 @@ SolveStatus solve(const Model& model, Data& data, const SolveOptions& options) {
     solve_pivoted_qr(data.factorization, b, data.solve_work, data.unknowns);
   }
 
-  const double scale = a.norm() * data.unknowns.norm() + b.norm();
+  const double scale = std::sqrt(a_squared_norm) * data.unknowns.norm() + std::sqrt(b_squared_norm);
   // A x - b column by column (contiguous axpys) into the solve workspace, which is free again.
   SpeedVector& residual = data.solve_work;
   residual = -b;
