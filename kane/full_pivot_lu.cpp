@@ -13,6 +13,7 @@ bool solve_full_pivot_lu(const SystemMatrix& a, const SpeedVector& b, double ran
   SystemMatrix lu = a;
   std::array<int, kMaxUnknowns> row_swap{};
   std::array<int, kMaxUnknowns> column_swap{};
+  Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxUnknowns> column_maxima(n);
   // Pivot search over the whole matrix for step 0; later steps reuse the maximum found while
   // updating the trailing block.
   int pivot_row = 0;
@@ -41,23 +42,20 @@ bool solve_full_pivot_lu(const SystemMatrix& a, const SpeedVector& b, double ran
       condition_estimate = largest_pivot / pivot_magnitude;
       break;
     }
-    double* const multipliers = &lu(k + 1, k);
     const double inverse_pivot = 1.0 / lu(k, k);
-    for (int i = 0; i < below; ++i) multipliers[i] *= inverse_pivot;
-    // Rank-1 update of the trailing block; the column holding the next pivot is found from the
-    // column maxima (branch-free), its row once at the end.
+    auto multipliers = lu.col(k).segment(k + 1, below);
+    multipliers *= inverse_pivot;
+    // Rank-1 update of the trailing block and its column maxima as Eigen expressions (SIMD;
+    // the same operations, so the same bits, as scalar loops). The column holding the next
+    // pivot is the first with the largest maximum, its row the first that reaches it.
+    auto trailing = lu.bottomRightCorner(below, below);
+    trailing.noalias() -= multipliers * lu.row(k).segment(k + 1, below);
+    column_maxima.head(below) = trailing.cwiseAbs().colwise().maxCoeff();
     pivot_magnitude = -1.0;
-    for (int j = k + 1; j < n; ++j) {
-      double* const column = &lu(k + 1, j);
-      const double factor = lu(k, j);
-      double column_max = 0.0;
-      for (int i = 0; i < below; ++i) {
-        column[i] -= factor * multipliers[i];
-        column_max = std::max(column_max, std::abs(column[i]));
-      }
-      if (column_max > pivot_magnitude) {
-        pivot_magnitude = column_max;
-        pivot_column = j;
+    for (int j = 0; j < below; ++j) {
+      if (column_maxima(j) > pivot_magnitude) {
+        pivot_magnitude = column_maxima(j);
+        pivot_column = k + 1 + j;
       }
     }
     const double* const column = &lu(k + 1, pivot_column);
