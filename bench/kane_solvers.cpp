@@ -2,10 +2,8 @@
 // (issue 11): the complete-pivoting LU (kane/full_pivot_lu.hpp, square full-rank systems) against
 // Eigen::FullPivLU, and the column-pivoted QR (kane/pivoted_qr.hpp, every other system) against
 // Eigen::ColPivHouseholderQR, both Eigen decompositions on the engine's bounded-size matrix type
-// (kane::SystemMatrix, no heap allocation); and the LU on the diagonal blocks of the system's
-// block-triangular form (kane/block_triangular.hpp, what kane::solve runs on a square system).
-// Eigen::PartialPivLU is listed for scale: it is faster but neither rank revealing nor a
-// condition estimate.
+// (kane::SystemMatrix, no heap allocation). Eigen::PartialPivLU is listed for scale: it is faster
+// but neither rank revealing nor a condition estimate.
 // Matrices: the compiled Outten knee's 12 x 12 system at t = 0.6 of the sample subject
 // (data/models/outten2005_knee.yaml), and a 24 x 24 (the engine's maximum) with a fixed seed.
 // Each iteration factorizes and solves once.
@@ -14,10 +12,8 @@
 
 #include <Eigen/LU>
 #include <Eigen/QR>
-#include <algorithm>
 #include <random>
 
-#include "kane/block_triangular.hpp"
 #include "kane/full_pivot_lu.hpp"
 #include "kane/pivoted_qr.hpp"
 #include "lowerlimb/inverse_run.hpp"
@@ -30,7 +26,6 @@ using namespace jointload;
 struct System {
   kane::SystemMatrix a;
   kane::SpeedVector b;
-  kane::BlockTriangularForm form;  // the model's (Outten) or a single block (the dense 24 x 24)
 };
 
 System outten_system() {
@@ -38,7 +33,7 @@ System outten_system() {
   const lowerlimb::InverseModel m = lowerlimb::build_inverse_model(s.subject, s.kinematics);
   model::Data data(m.model);
   model::solve_frame(m.model, data, 0.6);
-  return {data.kane.system_matrix, data.kane.system_rhs, data.kane.system_structure.form};
+  return {data.kane.system_matrix, data.kane.system_rhs};
 }
 
 System largest_system() {
@@ -51,9 +46,6 @@ System largest_system() {
     for (int i = 0; i < kane::kMaxUnknowns; ++i) s.a(i, j) = uniform(random);
   s.a.diagonal().array() += 4.0;  // well conditioned
   for (int i = 0; i < kane::kMaxUnknowns; ++i) s.b(i) = uniform(random);
-  kane::StructuralPattern dense;
-  for (auto& row : dense) row.set();
-  s.form = kane::block_triangular_form(dense, kane::kMaxUnknowns);
   return s;
 }
 
@@ -69,27 +61,6 @@ void BM_HandFullPivotLu(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_HandFullPivotLu)->Arg(12)->Arg(24);
-
-// The complete-pivoting LU on each diagonal block of the model's block-triangular form
-// (kane/block_triangular.hpp; what kane::solve does), the block sizes as counters.
-void BM_HandBlockTriangularLu(benchmark::State& state) {
-  const System s = make(static_cast<int>(state.range(0)));
-  kane::UnknownVector x(s.a.cols());
-  double condition = 0.0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        kane::solve_block_triangular_lu(s.a, s.b, s.form, 1e-10, x, condition));
-    benchmark::DoNotOptimize(x.data());
-  }
-  state.counters["blocks"] = s.form.block_count;
-  state.counters["largest_block"] = [&] {
-    int largest = 0;
-    for (int i = 0; i < s.form.block_count; ++i)
-      largest = std::max(largest, s.form.block_start[i + 1] - s.form.block_start[i]);
-    return largest;
-  }();
-}
-BENCHMARK(BM_HandBlockTriangularLu)->Arg(12)->Arg(24);
 
 void BM_EigenFullPivLu(benchmark::State& state) {
   const System s = make(static_cast<int>(state.range(0)));

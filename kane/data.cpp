@@ -37,7 +37,6 @@ Data::Data(const Model& model) {
   solve_work = SpeedVector::Zero(speeds);
   factorization.qr = SystemMatrix::Zero(speeds, unknowns_count);
   factorization.tau = PivotedQr::Diagonal::Zero(std::min(speeds, unknowns_count));
-  system_structure.dependent_support.assign(model.dependent_count(), {});
 }
 
 }  // namespace jointload::kane

@@ -5,7 +5,6 @@
 // Notation (see kane/kane.hpp): row r = generalized speed u_r, column k = unknown x_k.
 #include <vector>
 
-#include "kane/block_triangular.hpp"
 #include "kane/body_motion.hpp"
 #include "kane/dimensions.hpp"
 #include "kane/model.hpp"
@@ -43,9 +42,6 @@ struct Data {
   PivotedQr factorization;  // A P = Q R (kane/pivoted_qr.hpp)
   SpeedVector solve_work;
   UnknownVector unknowns;  // x, in the model's unknown order [N or N m]
-  // The block-triangular form of A (kane/block_triangular.hpp), square systems only; last, so
-  // that the per-frame matrices above keep their offsets.
-  SystemStructure system_structure;
 };
 
 }  // namespace jointload::kane

@@ -9,22 +9,8 @@ namespace jointload::kane {
 
 bool solve_full_pivot_lu(const SystemMatrix& a, const SpeedVector& b, double rank_tolerance,
                          UnknownVector& x, double& condition_estimate) {
+  const int n = static_cast<int>(a.rows());
   SystemMatrix lu = a;
-  SpeedVector y = b;
-  double first_pivot_magnitude = 0.0;
-  double last_pivot_magnitude = 0.0;
-  if (!solve_full_pivot_lu_in_place(lu, y, rank_tolerance, 0.0, first_pivot_magnitude,
-                                    last_pivot_magnitude))
-    return false;
-  condition_estimate = first_pivot_magnitude / last_pivot_magnitude;
-  x = y;
-  return true;
-}
-
-bool solve_full_pivot_lu_in_place(SystemMatrix& lu, SpeedVector& y, double rank_tolerance,
-                                  double reference_magnitude, double& first_pivot_magnitude,
-                                  double& last_pivot_magnitude) {
-  const int n = static_cast<int>(lu.rows());
   std::array<int, kMaxUnknowns> row_swap{};
   std::array<int, kMaxUnknowns> column_swap{};
   Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxUnknowns> column_maxima(n);
@@ -43,9 +29,8 @@ bool solve_full_pivot_lu_in_place(SystemMatrix& lu, SpeedVector& y, double rank_
       }
     }
   }
-  const double largest_pivot = std::max(pivot_magnitude, reference_magnitude);
+  double largest_pivot = pivot_magnitude;
   if (!(largest_pivot > 0.0)) return false;
-  first_pivot_magnitude = pivot_magnitude;
   for (int k = 0; k < n; ++k) {
     if (!(pivot_magnitude > rank_tolerance * largest_pivot)) return false;
     row_swap[k] = pivot_row;
@@ -54,7 +39,7 @@ bool solve_full_pivot_lu_in_place(SystemMatrix& lu, SpeedVector& y, double rank_
     if (pivot_column != k) lu.col(k).swap(lu.col(pivot_column));
     const int below = n - k - 1;
     if (below == 0) {
-      last_pivot_magnitude = pivot_magnitude;
+      condition_estimate = largest_pivot / pivot_magnitude;
       break;
     }
     const double inverse_pivot = 1.0 / lu(k, k);
@@ -82,6 +67,7 @@ bool solve_full_pivot_lu_in_place(SystemMatrix& lu, SpeedVector& y, double rank_
       }
     }
   }
+  SpeedVector y = b;
   for (int k = 0; k < n; ++k) std::swap(y(k), y(row_swap[k]));
   // L y' = y and U z = y' column by column (contiguous axpys; small sizes, no blocking).
   for (int k = 0; k < n; ++k) {
@@ -94,6 +80,7 @@ bool solve_full_pivot_lu_in_place(SystemMatrix& lu, SpeedVector& y, double rank_
     for (int i = 0; i < k; ++i) y(i) -= value * lu(i, k);
   }
   for (int k = n - 1; k >= 0; --k) std::swap(y(k), y(column_swap[k]));
+  x = y;
   return true;
 }
 

@@ -1,9 +1,8 @@
 #pragma once
 // Gaussian elimination with complete pivoting (P A Q = L U) of a small square system, the
-// engine's solver for a square Kane system of full rank (applied to each diagonal block of the
-// system's block-triangular form, kane/block_triangular.hpp). Hand-written for the engine's fixed
+// engine's solver for a square Kane system of full rank. Hand-written for the engine's fixed
 // maximum sizes (allocation-free) and kept because bench/kane_solvers.cpp shows it faster than
-// Eigen::FullPivLU on the same matrices.
+// Eigen::FullPivLU on the same matrices (figures there and in the README).
 #include "kane/dimensions.hpp"
 
 namespace jointload::kane {
@@ -16,13 +15,5 @@ namespace jointload::kane {
 // QR (kane/pivoted_qr.hpp).
 bool solve_full_pivot_lu(const SystemMatrix& a, const SpeedVector& b, double rank_tolerance,
                          UnknownVector& x, double& condition_estimate);
-
-// The same elimination in place: `lu` (square) is overwritten by its factors and `y` (b on entry)
-// by x. A pivot at or below rank_tolerance * max(reference_magnitude, max |a_ij|) fails (false;
-// lu and y then hold partial results). On success first_pivot_magnitude = |U_00| = max |a_ij| and
-// last_pivot_magnitude = |U_(n-1)(n-1)|.
-bool solve_full_pivot_lu_in_place(SystemMatrix& lu, SpeedVector& y, double rank_tolerance,
-                                  double reference_magnitude, double& first_pivot_magnitude,
-                                  double& last_pivot_magnitude);
 
 }  // namespace jointload::kane

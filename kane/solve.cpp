@@ -8,7 +8,6 @@
 #include <Eigen/SVD>
 
 #include "kane/assembly.hpp"
-#include "kane/block_triangular.hpp"
 #include "kane/full_pivot_lu.hpp"
 
 namespace jointload::kane {
@@ -62,19 +61,10 @@ SolveStatus solve(const Model& model, Data& data, const SolveOptions& options) {
     return status;
   }
 
-  // A square system of full rank (the common case) takes the cheaper complete-pivoting LU, block
-  // by block when the model gives A a block-triangular form; non-square and rank-deficient ones
-  // the rank-revealing QR.
-  bool lu_solved = false;
-  if (a.rows() == a.cols()) {
-    update_system_structure(model, data.dependent_coefficient, data.system_structure);
-    const BlockTriangularForm& form = data.system_structure.form;
-    lu_solved = form.valid ? solve_block_triangular_lu(a, b, form, options.rank_tolerance,
-                                                       data.unknowns, status.condition_estimate)
-                           : solve_full_pivot_lu(a, b, options.rank_tolerance, data.unknowns,
-                                                 status.condition_estimate);
-  }
-  if (lu_solved) {
+  // A square system of full rank (the common case) takes the cheaper complete-pivoting LU;
+  // non-square and rank-deficient ones the rank-revealing QR.
+  if (a.rows() == a.cols() &&
+      solve_full_pivot_lu(a, b, options.rank_tolerance, data.unknowns, status.condition_estimate)) {
     status.rank = unknown_count;
   } else {
     compute_pivoted_qr(a, options.rank_tolerance, data.factorization);

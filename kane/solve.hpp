@@ -1,7 +1,6 @@
 #pragma once
 // Solving A x = b (kane/assembly.hpp): a square system of full rank by Gaussian elimination with
-// complete pivoting (LU) on each diagonal block of its block-triangular form
-// (kane/block_triangular.hpp), any other with a rank-revealing column-pivoted Householder QR
+// complete pivoting (LU), any other with a rank-revealing column-pivoted Householder QR
 // (kane/pivoted_qr.hpp).
 // Numerical trouble is a status, never an exception: the caller adds the frame or time and
 // decides whether a warning or an error follows (kane::describe writes the message).
