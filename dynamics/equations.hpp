@@ -15,7 +15,9 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <type_traits>
+#include <vector>
 
 #include "dynamics/forward_model.hpp"
 
@@ -326,6 +328,7 @@ void add_element_loads(const ForwardModel& model, const Kinematics<T>& k, double
     } else {
       ElementJacobian jacobian;
       element->evaluate(t, states, loads, &jacobian);
+      if (loads.inactive) continue;  // zero loads, zero Jacobian (force_element.hpp)
       Eigen::Matrix<double, Eigen::Dynamic, K, 0, kElementStateSize * kMaxElementBodies, K> d(
           kElementStateSize * nb, K);
       d.setZero();
@@ -350,7 +353,8 @@ void add_element_loads(const ForwardModel& model, const Kinematics<T>& k, double
           d.row(row + 9 + x) = b.angular_velocity[x].v.transpose();
         }
       }
-      const Eigen::Matrix<double, Eigen::Dynamic, K, 0, 6 * kMaxElementBodies, K> dl = jacobian * d;
+      Eigen::Matrix<double, Eigen::Dynamic, K, 0, 6 * kMaxElementBodies, K> dl(6 * nb, K);
+      dl.noalias() = jacobian.lazyProduct(d);  // small: no blocked general product
       for (int i = 0; i < nb; ++i) {
         const BodyId body = element->bodies()[i];
         if (body == kGround) continue;
@@ -368,10 +372,13 @@ void add_element_loads(const ForwardModel& model, const Kinematics<T>& k, double
 // Resultant applied force and moment about G on every body: gravity, springs, ligaments, known
 // loads, force elements, constraint forces lambda n (multipliers in the model's constraint order;
 // a drive's multiplier is a generalized force, added by kane_residual).
+// `contact_points` (optional): every SurfaceContact's (on_a, on_b) at lambda, two per contact in
+// constraint order, as surface_contact gives them (kane_residual evaluates them once for these
+// forces and its constraint rows); nullptr: evaluated here.
 template <typename T, class L>
 void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& lambda, double t,
-                   std::array<Vec3<T>, kMaxBodies>& force,
-                   std::array<Vec3<T>, kMaxBodies>& moment) {
+                   std::array<Vec3<T>, kMaxBodies>& force, std::array<Vec3<T>, kMaxBodies>& moment,
+                   const PatchPoint<T>* contact_points = nullptr) {
   const int nb = model.body_count();
   for (int b = 0; b < nb; ++b) {
     force[b] = model.bodies()[b].mass * model.gravity().cast<T>();
@@ -386,22 +393,28 @@ void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& l
     add_force_at(model.point(at).body, point_position(model, k, at), f);
   };
   // A straight element between two points pulling them together with tension(length, rate).
-  const auto add_tension = [&](PointId a, PointId b, const auto& tension_of) {
+  // A tension-only element no longer than `slack_below` carries nothing there (its law gives
+  // exactly zero, derivatives included): skipped before its rate and forces are formed.
+  const auto add_tension = [&](PointId a, PointId b, double slack_below, const auto& tension_of) {
     const Vec3<T> pa = point_position(model, k, a), pb = point_position(model, k, b);
     const Vec3<T> d = pb - pa;
     const T length = d.norm();
+    if (!(forces::value_of(length) > slack_below)) return;
     const Vec3<T> e = d / length;
     const T rate = e.dot(point_velocity(model, k, b) - point_velocity(model, k, a));
     const T tension = tension_of(length, rate);
-    add_force(a, tension * e);
-    add_force(b, -tension * e);
+    add_force_at(model.point(a).body, pa, tension * e);
+    add_force_at(model.point(b).body, pb, -tension * e);
   };
+  constexpr double kNeverSlack = -std::numeric_limits<double>::infinity();
   for (const PointSpring& s : model.springs())
-    add_tension(s.a, s.b, [&](const T& length, const T& rate) {
-      return forces::spring_tension(s.law, length, rate).tension;
-    });
-  for (const PointLigament& s : model.ligaments())
-    add_tension(s.a, s.b, [&](const T& length, const T& rate) {
+    add_tension(s.a, s.b,
+                s.law.mode == forces::SpringMode::kTensionOnly ? s.law.free_length_m : kNeverSlack,
+                [&](const T& length, const T& rate) {
+                  return forces::spring_tension(s.law, length, rate).tension;
+                });
+  for (const PointLigament& s : model.ligaments())  // slack while strain <= 0 (L <= L0)
+    add_tension(s.a, s.b, s.law.reference_length_m, [&](const T& length, const T& rate) {
       return forces::ligament_tension(s.law, length, rate).tension;
     });
   for (const KnownLoad& l : model.known_loads()) {
@@ -417,20 +430,57 @@ void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& l
     }
   }
   detail::add_element_loads<T>(model, k, t, force, moment);
+  int contact = 0;
   for (const Constraint& c : model.constraints()) {
+    const bool surface = c.kind == ConstraintKind::SurfaceContact;
+    const int this_contact = surface ? contact++ : -1;
     if (c.released) continue;                                 // no force; its unknown is the gap
     if (c.kind == ConstraintKind::CoordinateDrive) continue;  // a generalized force: kane_residual
     const T magnitude = T(lambda[c.first_algebraic]);
-    if (c.kind == ConstraintKind::SurfaceContact) {
+    if (surface) {
       PatchPoint<T> a, b;
-      surface_contact(c, k, lambda, a, b);
-      add_force_at(c.surface_b.body, b.point, magnitude * a.normal);
-      add_force_at(c.surface_a.body, b.point, -magnitude * a.normal);
+      if (contact_points) {
+        a = contact_points[2 * this_contact];
+        b = contact_points[2 * this_contact + 1];
+      } else {
+        surface_contact(c, k, lambda, a, b);
+      }
+      const Vec3<T> f = magnitude * a.normal;
+      add_force_at(c.surface_b.body, b.point, f);
+      add_force_at(c.surface_a.body, b.point, -f);
     } else {
       Vec3<T> n;
       constraint_value(model, k, c, n);
       add_force(c.point, magnitude * n);
     }
+  }
+}
+
+// Generalized active plus inertia forces -(F_r + F*_r) of the resultant loads (force at G and
+// moment about G of every body, N components) into r[0..n): r_s = -sum_B v_s(G).F_B + w_s(B).M_B
+// with the partial velocities of joint_rates. The motion qd = e_s moves only the subtree of the
+// joint owning s, rigidly about that joint's point D: v_s(G) = l_s + a_s x (G - D), w_s = a_s (l_s,
+// a_s the joint's unit-rate velocities), so r_s = -(l_s.F_sub + a_s.M_sub,D) with the subtree's
+// resultant, accumulated child to parent in one backward pass over the joints (O(n), rather than
+// one velocity recursion per coordinate). `force` and `moment` are used up as the accumulators.
+template <typename T, class R>
+void generalized_forces(const ForwardModel& model, const Kinematics<T>& k,
+                        const std::array<JointRates<T>, kMaxBodies>& rates,
+                        std::array<Vec3<T>, kMaxBodies>& force,
+                        std::array<Vec3<T>, kMaxBodies>& moment, R& r) {
+  const std::vector<Joint>& joints = model.joints();
+  for (int index = static_cast<int>(joints.size()) - 1; index >= 0; --index) {
+    const Joint& joint = joints[index];
+    const JointRates<T>& j = rates[index];
+    const int b = joint.child.index;
+    // Subtree resultant about D = G + arm_child.
+    const Vec3<T> moment_d = moment[b] - j.arm_child.cross(force[b]);
+    for (int c = 0; c < j.count; ++c)
+      r[j.first + c] = -(j.linear[c].dot(force[b]) + j.angular[c].dot(moment_d));
+    if (joint.parent == kGround) continue;
+    const int p = joint.parent.index;
+    force[p] += force[b];
+    moment[p] += moment[b] + (k[b].position - k[p].position).cross(force[b]);
   }
 }
 
@@ -443,8 +493,20 @@ void kane_residual(const ForwardModel& model, const V& q, const V& qd, const V& 
   const int nb = model.body_count();
   Kinematics<T> k;
   body_kinematics<T>(model, q, qd, qdd, k);
+  // Every surface contact's points, once for its force and its rows.
+  constexpr int kKeptContacts = 8;
+  std::array<PatchPoint<T>, 2 * kKeptContacts> contact_points;
+  int contacts = 0;
+  for (const Constraint& c : model.constraints())
+    if (c.kind == ConstraintKind::SurfaceContact) {
+      if (contacts < kKeptContacts)
+        surface_contact(c, k, lambda, contact_points[2 * contacts],
+                        contact_points[2 * contacts + 1]);
+      ++contacts;
+    }
+  const bool kept = contacts <= kKeptContacts;
   std::array<Vec3<T>, kMaxBodies> force, moment;
-  applied_loads<T>(model, k, lambda, t, force, moment);
+  applied_loads<T>(model, k, lambda, t, force, moment, kept ? contact_points.data() : nullptr);
   for (int b = 0; b < nb; ++b) {  // add R* = -m a, T* = -(I alpha + w x I w)
     const ForwardBody& body = model.bodies()[b];
     const Mat3<T> inertia =
@@ -454,41 +516,25 @@ void kane_residual(const ForwardModel& model, const V& q, const V& qd, const V& 
     moment[b] -= inertia * k[b].angular_acceleration + w.cross(inertia * w);
   }
   // Partial velocities: the motion qd = e_r at rest (value part of a Jet is what matters; the
-  // derivative of the partial velocity with respect to q comes along when T is a Jet), by the
-  // velocity recursion of body_kinematics with the joints' unit-rate velocities (joint_rates),
-  // the orientations of this q computed once.
+  // derivative of the partial velocity with respect to q comes along when T is a Jet), from the
+  // joints' unit-rate velocities (joint_rates), the orientations of this q computed once.
   std::array<JointRates<T>, kMaxBodies> rates;
   joint_rates<T>(model, q, k, rates);
-  std::array<Vec3<T>, kMaxBodies> v, w;
-  for (int s = 0; s < n; ++s) {
-    int index = 0;
-    for (const Joint& joint : model.joints()) {
-      const JointRates<T>& j = rates[index++];
-      Vec3<T> v_p = Vec3<T>::Zero(), w_p = Vec3<T>::Zero();
-      if (joint.parent != kGround) {
-        v_p = v[joint.parent.index];
-        w_p = w[joint.parent.index];
-      }
-      Vec3<T> v_d = v_p + w_p.cross(j.arm_parent);
-      Vec3<T> w_b = w_p;
-      if (s >= j.first && s < j.first + j.count) {
-        v_d += j.linear[s - j.first];
-        w_b += j.angular[s - j.first];
-      }
-      w[joint.child.index] = w_b;
-      v[joint.child.index] = v_d - w_b.cross(j.arm_child);
-    }
-    T sum(0);
-    for (int b = 0; b < nb; ++b) sum += v[b].dot(force[b]) + w[b].dot(moment[b]);
-    r[s] = -sum;
-  }
+  generalized_forces<T>(model, k, rates, force, moment, r);
   for (const CoordinateSpring& s : model.coordinate_springs())
     r[s.coordinate] += s.stiffness * (q[s.coordinate] - s.rest) + s.damping * qd[s.coordinate];
+  int contact = 0;
   for (const Constraint& c : model.constraints()) {
     const int row = n + c.first_algebraic;
     if (c.kind == ConstraintKind::SurfaceContact) {
       PatchPoint<T> a, b;
-      surface_contact(c, k, lambda, a, b);
+      if (kept) {
+        a = contact_points[2 * contact];
+        b = contact_points[2 * contact + 1];
+      } else {
+        surface_contact(c, k, lambda, a, b);
+      }
+      ++contact;
       Vec3<T> gap = a.point - b.point;
       if (c.released) gap += T(lambda[c.first_algebraic]) * a.normal;  // B = A + g n_A
       for (int i = 0; i < 3; ++i) r[row + i] = gap[i];

@@ -58,6 +58,10 @@ struct ElementLoads {
   double stored_energy_J = 0.0;
   double dissipated_power_W = 0.0;
   double magnitude_N = 0.0;  // tension or normal force, for outputs
+  // Set by an element whose loads are zero throughout a neighbourhood of these states (a slack
+  // tension-only bundle, a separated contact): its Jacobian is zero, and evaluate() and the
+  // engine skip the derivative pass.
+  bool inactive = false;
 };
 
 class ForceElement {
@@ -83,7 +87,8 @@ class ForceElement {
 //   void loads(double t, const std::array<forces::RigidPose<T>, NB>& poses,
 //              const std::array<forces::RigidTwist<T>, NB>& twists,
 //              std::array<forces::Vec3<T>, NB>& force, std::array<forces::Vec3<T>, NB>& moment,
-//              ElementLoads* books) const;   // books: energies and magnitude (value pass only)
+//              ElementLoads* books) const;   // books: energies and magnitude (value pass only),
+//                                                // and `inactive` where the loads vanish nearby
 // and gets evaluate() with the exact Jacobian by one Jet<double, 12 NB> pass.
 template <class Derived, int NB>
 class JetForceElement : public ForceElement {
@@ -101,6 +106,7 @@ class JetForceElement : public ForceElement {
         poses[i] = states[i].pose;
         twists[i] = states[i].twist;
       }
+      out.inactive = false;
       self.template loads<double>(t, poses, twists, force, moment, &out);
       for (int i = 0; i < NB; ++i) {
         out.force[i] = force[i];
@@ -108,6 +114,10 @@ class JetForceElement : public ForceElement {
       }
     }
     if (!jacobian) return;
+    if (out.inactive) {
+      jacobian->setZero(6 * NB, kElementStateSize * NB);
+      return;
+    }
     using Jet = ceres::Jet<double, kElementStateSize * NB>;
     std::array<forces::RigidPose<Jet>, NB> poses;
     std::array<forces::RigidTwist<Jet>, NB> twists;

@@ -204,6 +204,10 @@ void BundleElement<NB>::loads(double, const std::array<forces::RigidPose<T>, NB>
     add(o, path.tangent_insertion, t.tension * path.direction_insertion);
   }
   if (books) {
+    // Slack or clamped tension-only bundle: tension exactly zero around here (derivatives too).
+    const auto* spring = std::get_if<forces::LinearSpring>(&law_);
+    const bool tension_only = !spring || spring->mode == forces::SpringMode::kTensionOnly;
+    books->inactive = tension_only && (!t.taut || t.clamped);
     const double length = forces::value_of(path.length);
     books->stored_energy_J = bundle_elastic_energy(law_, length);
     books->dissipated_power_W =
@@ -230,7 +234,10 @@ void ContactElement::loads(double, const std::array<forces::RigidPose<T>, 2>& po
     books->magnitude_N = 0.0;
     last_depth_ = status == forces::ContactStatus::kOk ? forces::value_of(c.depth) : 0.0;
   }
-  if (status != forces::ContactStatus::kOk || !c.touching) return;
+  if (status != forces::ContactStatus::kOk || !c.touching) {
+    if (books) books->inactive = true;  // separated (or no contact geometry): nothing nearby
+    return;
+  }
   const forces::ContactForce<T> f = forces::contact_force(law_, c.depth, c.depth_rate);
   const forces::Vec3<T> on_a = f.force * c.normal;
   force[0] = on_a;
