@@ -1,6 +1,6 @@
 // Rahman's elbow (upperlimb/elbow_run.hpp): one tester protocol cycle of specimen 1 with the
 // bundled model (settling 0.2 s, then one 2 s period at 1 ms steps; target < 2 s on one core).
-// Counters: steps and Newton corrections per step.
+// Counters: steps, Newton corrections and fresh Newton matrices (Jacobians) per step.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -26,6 +26,8 @@ void BM_ElbowCycle(benchmark::State& state) {
   state.counters["steps"] = run.steps;
   state.counters["corrections_per_step"] =
       static_cast<double>(run.newton_iterations) / static_cast<double>(run.steps);
+  state.counters["jacobians_per_step"] =
+      static_cast<double>(run.fresh_jacobians) / static_cast<double>(run.steps);
 }
 BENCHMARK(BM_ElbowCycle)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -369,16 +369,12 @@ void add_element_loads(const ForwardModel& model, const Kinematics<T>& k, double
 
 }  // namespace detail
 
-// Resultant applied force and moment about G on every body: gravity, springs, ligaments, known
-// loads, force elements, constraint forces lambda n (multipliers in the model's constraint order;
-// a drive's multiplier is a generalized force, added by kane_residual).
-// `contact_points` (optional): every SurfaceContact's (on_a, on_b) at lambda, two per contact in
-// constraint order, as surface_contact gives them (kane_residual evaluates them once for these
-// forces and its constraint rows); nullptr: evaluated here.
-template <typename T, class L>
-void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& lambda, double t,
-                   std::array<Vec3<T>, kMaxBodies>& force, std::array<Vec3<T>, kMaxBodies>& moment,
-                   const PatchPoint<T>* contact_points = nullptr) {
+// The body loads of applied_loads: everything but the constraint forces (gravity, springs,
+// ligaments, known loads, force elements), written into force, moment (functions of the body
+// states only, so kane_residual_mixed can form them with a smaller Jet).
+template <typename T>
+void body_loads(const ForwardModel& model, const Kinematics<T>& k, double t,
+                std::array<Vec3<T>, kMaxBodies>& force, std::array<Vec3<T>, kMaxBodies>& moment) {
   const int nb = model.body_count();
   for (int b = 0; b < nb; ++b) {
     force[b] = model.bodies()[b].mass * model.gravity().cast<T>();
@@ -430,6 +426,21 @@ void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& l
     }
   }
   detail::add_element_loads<T>(model, k, t, force, moment);
+}
+
+// The constraint forces lambda n of the point constraints and closed surface contacts, added to
+// force, moment. `contact_points` (optional): every SurfaceContact's (on_a, on_b) at lambda, two
+// per contact in constraint order, as surface_contact gives them; nullptr: evaluated here.
+template <typename T, class L>
+void add_constraint_loads(const ForwardModel& model, const Kinematics<T>& k, const L& lambda,
+                          std::array<Vec3<T>, kMaxBodies>& force,
+                          std::array<Vec3<T>, kMaxBodies>& moment,
+                          const PatchPoint<T>* contact_points = nullptr) {
+  const auto add_force_at = [&](BodyId body, const Vec3<T>& at, const Vec3<T>& f) {
+    if (body == kGround) return;
+    force[body.index] += f;
+    moment[body.index] += (at - k[body.index].position).cross(f);
+  };
   int contact = 0;
   for (const Constraint& c : model.constraints()) {
     const bool surface = c.kind == ConstraintKind::SurfaceContact;
@@ -451,9 +462,20 @@ void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& l
     } else {
       Vec3<T> n;
       constraint_value(model, k, c, n);
-      add_force(c.point, magnitude * n);
+      add_force_at(model.point(c.point).body, point_position(model, k, c.point), magnitude * n);
     }
   }
+}
+
+// Resultant applied force and moment about G on every body: body_loads plus the constraint forces
+// lambda n (multipliers in the model's constraint order; a drive's multiplier is a generalized
+// force, added by kane_residual). `contact_points` as add_constraint_loads.
+template <typename T, class L>
+void applied_loads(const ForwardModel& model, const Kinematics<T>& k, const L& lambda, double t,
+                   std::array<Vec3<T>, kMaxBodies>& force, std::array<Vec3<T>, kMaxBodies>& moment,
+                   const PatchPoint<T>* contact_points = nullptr) {
+  body_loads<T>(model, k, t, force, moment);
+  add_constraint_loads<T>(model, k, lambda, force, moment, contact_points);
 }
 
 // Generalized active plus inertia forces -(F_r + F*_r) of the resultant loads (force at G and
@@ -484,15 +506,104 @@ void generalized_forces(const ForwardModel& model, const Kinematics<T>& k,
   }
 }
 
-// R = (M qdd - f - G^T lambda ; Phi): n + algebraic_count rows into r (Eigen vector of T);
-// `lambda` holds all algebraic unknowns (multipliers and contact coordinates).
-template <typename T, class V, class L, class R>
-void kane_residual(const ForwardModel& model, const V& q, const V& qd, const V& qdd,
-                   const L& lambda, double t, R& r) {
+namespace detail {
+// A Jet<KB> (or double) as a Jet<K>, K >= KB: the same value, its derivatives in the first KB
+// slots, zero beyond (the identity for the same type).
+template <typename T, typename TB>
+T promote(const TB& x) {
+  if constexpr (std::is_same_v<T, TB>) {
+    return x;
+  } else if constexpr (std::is_same_v<TB, double>) {
+    return T(x);
+  } else {
+    T out(x.a);
+    out.v.template head<JetSize<TB>::value>() = x.v;
+    return out;
+  }
+}
+template <typename T, typename TB>
+Vec3<T> promote(const Vec3<TB>& x) {
+  return Vec3<T>(promote<T>(x[0]), promote<T>(x[1]), promote<T>(x[2]));
+}
+template <typename T, typename TB>
+Mat3<T> promote(const Mat3<TB>& x) {
+  Mat3<T> out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out(i, j) = promote<T>(x(i, j));
+  return out;
+}
+}  // namespace detail
+
+// kane_residual with two scalars: TB for everything that depends on (q, qd, qdd) only (the
+// kinematics, body loads, inertia, partial velocities), T for what also depends on the
+// algebraic unknowns (contact points, constraint forces, constraint rows) and for r. With
+// Jets, TB = Jet<n> seeded on q alone and T = Jet<n + m> whose first n slots are TB's: the
+// derivative work of the body-only part shrinks by n / (n + m) (forward_system.hpp's Jacobian).
+// The values are those of kane_residual<T>. q, qd, qdd: vectors of TB; lambda and r: of T.
+template <typename T, typename TB, class V, class L, class R>
+void kane_residual_mixed(const ForwardModel& model, const V& q, const V& qd, const V& qdd,
+                         const L& lambda, double t, R& r) {
   const int n = model.coordinate_count();
   const int nb = model.body_count();
-  Kinematics<T> k;
-  body_kinematics<T>(model, q, qd, qdd, k);
+  Kinematics<TB> kb;
+  body_kinematics<TB>(model, q, qd, qdd, kb);
+  std::array<Vec3<TB>, kMaxBodies> force_b, moment_b;
+  body_loads<TB>(model, kb, t, force_b, moment_b);
+  for (int b = 0; b < nb; ++b) {  // add R* = -m a, T* = -(I alpha + w x I w)
+    const ForwardBody& body = model.bodies()[b];
+    const Mat3<TB> inertia =
+        kb[b].rotation * body.central_inertia.cast<TB>() * kb[b].rotation.transpose();
+    const Vec3<TB>& w = kb[b].angular_velocity;
+    force_b[b] -= body.mass * kb[b].acceleration;
+    moment_b[b] -= inertia * kb[b].angular_acceleration + w.cross(inertia * w);
+  }
+  // Partial velocities: the motion qd = e_r at rest (value part of a Jet is what matters; the
+  // derivative of the partial velocity with respect to q comes along when T is a Jet), from the
+  // joints' unit-rate velocities (joint_rates), the orientations of this q computed once.
+  std::array<JointRates<TB>, kMaxBodies> rates_b;
+  joint_rates<TB>(model, q, kb, rates_b);
+
+  // The same in T (no copies when T = TB).
+  Kinematics<T> k_promoted;
+  std::array<Vec3<T>, kMaxBodies> force, moment;
+  std::array<JointRates<T>, kMaxBodies> rates_promoted;
+  const Kinematics<T>* kp = nullptr;
+  const std::array<JointRates<T>, kMaxBodies>* rates = nullptr;
+  if constexpr (std::is_same_v<T, TB>) {
+    kp = &kb;
+    rates = &rates_b;
+    force = force_b;
+    moment = moment_b;
+  } else {
+    for (int b = 0; b < nb; ++b) {
+      BodyKinematics<T>& o = k_promoted[b];
+      const BodyKinematics<TB>& i = kb[b];
+      o.position = detail::promote<T>(i.position);
+      o.velocity = detail::promote<T>(i.velocity);
+      o.acceleration = detail::promote<T>(i.acceleration);
+      o.rotation = detail::promote<T>(i.rotation);
+      o.angular_velocity = detail::promote<T>(i.angular_velocity);
+      o.angular_acceleration = detail::promote<T>(i.angular_acceleration);
+      force[b] = detail::promote<T>(force_b[b]);
+      moment[b] = detail::promote<T>(moment_b[b]);
+    }
+    const int nj = static_cast<int>(model.joints().size());
+    for (int j = 0; j < nj; ++j) {
+      const JointRates<TB>& i = rates_b[j];
+      JointRates<T>& o = rates_promoted[j];
+      o.first = i.first;
+      o.count = i.count;
+      o.arm_parent = detail::promote<T>(i.arm_parent);
+      o.arm_child = detail::promote<T>(i.arm_child);
+      for (int c = 0; c < i.count; ++c) {
+        o.angular[c] = detail::promote<T>(i.angular[c]);
+        o.linear[c] = detail::promote<T>(i.linear[c]);
+      }
+    }
+    kp = &k_promoted;
+    rates = &rates_promoted;
+  }
+  const Kinematics<T>& k = *kp;
   // Every surface contact's points, once for its force and its rows.
   constexpr int kKeptContacts = 8;
   std::array<PatchPoint<T>, 2 * kKeptContacts> contact_points;
@@ -505,24 +616,11 @@ void kane_residual(const ForwardModel& model, const V& q, const V& qd, const V& 
       ++contacts;
     }
   const bool kept = contacts <= kKeptContacts;
-  std::array<Vec3<T>, kMaxBodies> force, moment;
-  applied_loads<T>(model, k, lambda, t, force, moment, kept ? contact_points.data() : nullptr);
-  for (int b = 0; b < nb; ++b) {  // add R* = -m a, T* = -(I alpha + w x I w)
-    const ForwardBody& body = model.bodies()[b];
-    const Mat3<T> inertia =
-        k[b].rotation * body.central_inertia.cast<T>() * k[b].rotation.transpose();
-    const Vec3<T>& w = k[b].angular_velocity;
-    force[b] -= body.mass * k[b].acceleration;
-    moment[b] -= inertia * k[b].angular_acceleration + w.cross(inertia * w);
-  }
-  // Partial velocities: the motion qd = e_r at rest (value part of a Jet is what matters; the
-  // derivative of the partial velocity with respect to q comes along when T is a Jet), from the
-  // joints' unit-rate velocities (joint_rates), the orientations of this q computed once.
-  std::array<JointRates<T>, kMaxBodies> rates;
-  joint_rates<T>(model, q, k, rates);
-  generalized_forces<T>(model, k, rates, force, moment, r);
+  add_constraint_loads<T>(model, k, lambda, force, moment, kept ? contact_points.data() : nullptr);
+  generalized_forces<T>(model, k, *rates, force, moment, r);
   for (const CoordinateSpring& s : model.coordinate_springs())
-    r[s.coordinate] += s.stiffness * (q[s.coordinate] - s.rest) + s.damping * qd[s.coordinate];
+    r[s.coordinate] += detail::promote<T>(
+        TB(s.stiffness * (q[s.coordinate] - s.rest) + s.damping * qd[s.coordinate]));
   int contact = 0;
   for (const Constraint& c : model.constraints()) {
     const int row = n + c.first_algebraic;
@@ -541,13 +639,21 @@ void kane_residual(const ForwardModel& model, const V& q, const V& qd, const V& 
       r[row + 3] = a.normal.dot(b.tangent_u);
       r[row + 4] = a.normal.dot(b.tangent_v);
     } else if (c.kind == ConstraintKind::CoordinateDrive) {
-      r[row] = q[c.coordinate] - c.drive(t)[0];
+      r[row] = detail::promote<T>(TB(q[c.coordinate] - c.drive(t)[0]));
       r[c.coordinate] -= T(lambda[c.first_algebraic]);
     } else {
       Vec3<T> unused;
       r[row] = constraint_value(model, k, c, unused);
     }
   }
+}
+
+// R = (M qdd - f - G^T lambda ; Phi): n + algebraic_count rows into r (Eigen vector of T);
+// `lambda` holds all algebraic unknowns (multipliers and contact coordinates).
+template <typename T, class V, class L, class R>
+void kane_residual(const ForwardModel& model, const V& q, const V& qd, const V& qdd,
+                   const L& lambda, double t, R& r) {
+  kane_residual_mixed<T, T>(model, q, qd, qdd, lambda, t, r);
 }
 
 }  // namespace jointload::dynamics

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <ceres/jet.h>
 #include <Eigen/Core>
 
 #include "dynamics/equations.hpp"
@@ -41,6 +42,34 @@ struct ForwardSystem {
                 const Eigen::Matrix<T, N, 1>& qdd, const Eigen::Matrix<T, M, 1>& lambda, double t,
                 Eigen::Matrix<T, N + M, 1>& r) const {
     kane_residual<T>(*model, q, qd, qdd, lambda, t, r);
+  }
+  // R and the Newton Jacobian dR/dq + c_v dR/dqd + c_a dR/dqdd (q columns), dR/dlambda
+  // (numerics/newmark.hpp's optional hook): the body-only part in Jet<N>, the rest in Jet<N + M>
+  // (kane_residual_mixed), same values as residual<Jet<N + M>>.
+  void residual_jacobian(const Eigen::Matrix<double, N, 1>& q,
+                         const Eigen::Matrix<double, N, 1>& qd,
+                         const Eigen::Matrix<double, N, 1>& qdd,
+                         const Eigen::Matrix<double, M, 1>& lambda, double c_v, double c_a,
+                         double t, Eigen::Matrix<double, N + M, 1>& r,
+                         Eigen::Matrix<double, N + M, N + M>& jacobian) const {
+    using BodyJet = ceres::Jet<double, N>;
+    using Jet = ceres::Jet<double, N + M>;
+    Eigen::Matrix<BodyJet, N, 1> qj, qdj, qddj;
+    for (int i = 0; i < N; ++i) {
+      qj[i] = BodyJet(q[i], i);
+      qdj[i] = BodyJet(qd[i]);
+      qdj[i].v[i] = c_v;
+      qddj[i] = BodyJet(qdd[i]);
+      qddj[i].v[i] = c_a;
+    }
+    Eigen::Matrix<Jet, M, 1> lj;
+    for (int i = 0; i < M; ++i) lj[i] = Jet(lambda[i], N + i);
+    Eigen::Matrix<Jet, N + M, 1> rj;
+    kane_residual_mixed<Jet, BodyJet>(*model, qj, qdj, qddj, lj, t, rj);
+    for (int i = 0; i < N + M; ++i) {
+      r[i] = rj[i].a;
+      jacobian.row(i) = rj[i].v.transpose();
+    }
   }
   Eigen::Matrix<double, N + M, 1> unknown_scale() const {
     Eigen::Matrix<double, N + M, 1> s = Eigen::Matrix<double, N + M, 1>::Zero();

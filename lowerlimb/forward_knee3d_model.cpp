@@ -35,8 +35,10 @@ std::vector<double> ligament_lengths(const Knee3dModel& model,
                                      const Eigen::Matrix<double, 6, 1>& q) {
   std::vector<double> out;
   out.reserve(model.ligaments.size());
+  // tibia_point_in_femur with the rotation formed once.
+  const Eigen::Matrix3d r = kane::rotation_matrix(kSequence, Eigen::Vector3d(q[3], q[4], q[5]));
   for (const Knee3dLigament& l : model.ligaments)
-    out.push_back((tibia_point_in_femur(q, l.tibia_insertion) - l.femur_origin).norm());
+    out.push_back((Eigen::Vector3d(q.head<3>() + r * l.tibia_insertion) - l.femur_origin).norm());
   return out;
 }
 

@@ -164,6 +164,7 @@ Knee3dRun run_forward3d(const Knee3dCase& knee_case) {
                                a.flexion_deg,
                                a.varus_deg,
                                a.internal_rotation_deg};
+    row.reserve(run.table.columns.size());
     for (int c = 0; c < kCondyleCount; ++c) {
       const double force = released[c] ? 0.0 : s.lambda[5 * c];
       const double gap = released[c] ? s.lambda[5 * c] : 0.0;

@@ -15,6 +15,10 @@
 //     Eigen::Matrix<double, n + m, 1> unknown_scale() const;   // typical |q|, |lambda| (> 0)
 //     Eigen::Matrix<double, n + m, 1> residual_scale() const;  // typical size of each row (> 0)
 //   };
+// Optionally the system computes the Newton Jacobian itself (e.g. with smaller Jets where parts
+// of the residual depend on q only), used instead of the Jet<n + m> pass of `residual`:
+//     void residual_jacobian(q, qd, qdd, lambda, double c_v, double c_a, double t, r, J) const;
+//   (double vectors; J = dR/dq + c_v dR/dqd + c_a dR/dqdd in the q columns, dR/dlambda after).
 //
 // Newmark operators (Bathe & Wilson 1976; beta = 1/4, gamma = 1/2 is the constant-average-
 // acceleration or trapezoidal rule, unconditionally stable and second order, no numerical damping):
@@ -75,6 +79,8 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 namespace jointload::numerics {
 
@@ -173,6 +179,23 @@ struct NewmarkOperators {
   }
 };
 
+namespace detail {
+// Whether System has the optional residual_jacobian (see the top of this file).
+template <class System, class = void>
+struct HasResidualJacobian : std::false_type {};
+template <class System>
+struct HasResidualJacobian<
+    System, std::void_t<decltype(std::declval<const System&>().residual_jacobian(
+                std::declval<const Eigen::Matrix<double, System::kDynamic, 1>&>(),
+                std::declval<const Eigen::Matrix<double, System::kDynamic, 1>&>(),
+                std::declval<const Eigen::Matrix<double, System::kDynamic, 1>&>(),
+                std::declval<const Eigen::Matrix<double, System::kAlgebraic, 1>&>(), 0.0, 0.0, 0.0,
+                std::declval<Eigen::Matrix<double, System::kDynamic + System::kAlgebraic, 1>&>(),
+                std::declval<Eigen::Matrix<double, System::kDynamic + System::kAlgebraic,
+                                           System::kDynamic + System::kAlgebraic>&>()))>>
+    : std::true_type {};
+}  // namespace detail
+
 // Residual R(u) of a step and (when jacobian != nullptr) its exact Jacobian dR/du,
 // u = (q_{k+1}, lambda_{k+1}). Public so tests can compare it with finite differences.
 template <class System>
@@ -190,6 +213,14 @@ void newmark_residual(const System& system, const NewmarkOperators<System::kDyna
     const Eigen::Matrix<double, n, 1> qd = ops.c_v * q - ops.qd_offset;
     const Eigen::Matrix<double, m, 1> lambda = u.template tail<m>();
     system.residual(q, qd, qdd, lambda, t, r);
+    return;
+  }
+  if constexpr (detail::HasResidualJacobian<System>::value) {
+    const Eigen::Matrix<double, n, 1> q = u.template head<n>();
+    const Eigen::Matrix<double, n, 1> qdd = ops.c_a * q - ops.qdd_offset;
+    const Eigen::Matrix<double, n, 1> qd = ops.c_v * q - ops.qd_offset;
+    const Eigen::Matrix<double, m, 1> lambda = u.template tail<m>();
+    system.residual_jacobian(q, qd, qdd, lambda, ops.c_v, ops.c_a, t, r, *jacobian);
     return;
   }
   using Jet = ceres::Jet<double, nm>;

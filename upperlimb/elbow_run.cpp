@@ -109,6 +109,7 @@ ElbowRun run_elbow_protocol(const ElbowModel& em) {
                            "): the step to t = " + std::to_string(report.failed_at - start_t) +
                            " s did not converge: " + numerics::describe(report.status));
     run.newton_iterations += report.iterations;
+    run.fresh_jacobians += report.jacobians;
     ++run.steps;
     if (step >= settle_steps) record(s.t, s.q, s.qd, s.lambda);
   }

@@ -41,6 +41,7 @@ struct ElbowRun {
   double ram_throughput_J = 0.0;  // integral of |ram power|: the scale of the books
   double worst_books_error_J = 0.0;
   int newton_iterations = 0, steps = 0;
+  int fresh_jacobians = 0;  // Newton matrices formed (the rest reused one: numerics/newmark.hpp)
   int triceps_element = -1;
 };
 
