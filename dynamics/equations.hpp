@@ -547,15 +547,16 @@ void kane_residual_mixed(const ForwardModel& model, const V& q, const V& qd, con
   const int nb = model.body_count();
   Kinematics<TB> kb;
   body_kinematics<TB>(model, q, qd, qdd, kb);
-  std::array<Vec3<TB>, kMaxBodies> force_b, moment_b;
+  std::array<Vec3<TB>, kMaxBodies> force_b, moment_b, inertia_force, inertia_moment;
   body_loads<TB>(model, kb, t, force_b, moment_b);
-  for (int b = 0; b < nb; ++b) {  // add R* = -m a, T* = -(I alpha + w x I w)
+  for (int b = 0; b < nb; ++b) {  // R* = -m a, T* = -(I alpha + w x I w), added after the
+    // constraint forces (the order of the sums as applied_loads + inertia: same rounding)
     const ForwardBody& body = model.bodies()[b];
     const Mat3<TB> inertia =
         kb[b].rotation * body.central_inertia.cast<TB>() * kb[b].rotation.transpose();
     const Vec3<TB>& w = kb[b].angular_velocity;
-    force_b[b] -= body.mass * kb[b].acceleration;
-    moment_b[b] -= inertia * kb[b].angular_acceleration + w.cross(inertia * w);
+    inertia_force[b] = body.mass * kb[b].acceleration;
+    inertia_moment[b] = inertia * kb[b].angular_acceleration + w.cross(inertia * w);
   }
   // Partial velocities: the motion qd = e_r at rest (value part of a Jet is what matters; the
   // derivative of the partial velocity with respect to q comes along when T is a Jet), from the
@@ -617,6 +618,10 @@ void kane_residual_mixed(const ForwardModel& model, const V& q, const V& qd, con
     }
   const bool kept = contacts <= kKeptContacts;
   add_constraint_loads<T>(model, k, lambda, force, moment, kept ? contact_points.data() : nullptr);
+  for (int b = 0; b < nb; ++b) {
+    force[b] -= detail::promote<T>(inertia_force[b]);
+    moment[b] -= detail::promote<T>(inertia_moment[b]);
+  }
   generalized_forces<T>(model, k, *rates, force, moment, r);
   for (const CoordinateSpring& s : model.coordinate_springs())
     r[s.coordinate] += detail::promote<T>(
