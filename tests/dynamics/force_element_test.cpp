@@ -174,27 +174,9 @@ TEST(ForceElement, HuntCrossleySphereBouncesWithTheAnalyticRestitution) {
       std::make_shared<ContactElement>("ball on floor", std::vector<BodyId>{ball, kGround},
                                        forces::make_contact_pair(sphere, floor, "ball on floor"),
                                        forces::hunt_crossley_law(k, 1.5, alpha)));
-  VectorXd q0(1), qd0(1);
-  q0 << radius + 1e-4;
-  qd0 << -v_in;
-  const double e0 = energy(m, q0, qd0).total();
-  double dissipated = 0.0, last_power = 0.0, last_t = 0.0, worst_books = 0.0;
-  bool left = false;
-  double v_out = 0.0;
-  const auto hook = [&](double t, const VectorXd& q, const VectorXd& qd, const VectorXd&) {
-    const double power = element_books(m, q, qd, t).dissipated_power_W;
-    dissipated += 0.5 * (power + last_power) * (t - last_t);
-    last_power = power;
-    last_t = t;
-    worst_books = std::max(worst_books, std::abs(energy(m, q, qd).total() + dissipated - e0));
-    if (!left && qd[0] > 0.0 && q[0] > radius) {
-      left = true;
-      v_out = qd[0];
-    }
-  };
-  // Contact lasts about 3 (m/k)^(2/5) v^(-1/5) = 0.5 ms: 2000 steps of 1 us, 3 ms in all.
-  testing::integrate<1, 0>(m, q0, qd0, 1e-6, 3000, -1.0, hook);
-  ASSERT_TRUE(left) << "the ball never left the floor";
+  const testing::Bounce bounce = testing::drop_on_floor(m, radius, v_in);
+  const double v_out = bounce.v_out, worst_books = bounce.worst_books, e0 = bounce.e0;
+  ASSERT_TRUE(bounce.left) << "the ball never left the floor";
   const double e_exact = forces::hunt_crossley_restitution(alpha, v_in);
   std::printf(
       "Hunt-Crossley sphere through the engine: e = %.6f, analytic %.6f; books %.2e of E0\n",
@@ -204,7 +186,7 @@ TEST(ForceElement, HuntCrossleySphereBouncesWithTheAnalyticRestitution) {
   EXPECT_LT(std::abs(v_out / v_in - 1.0), 0.5);  // it did lose energy
   // Books: kinetic + stored + dissipated stays the launch energy (trapezoidal sums).
   EXPECT_LT(worst_books, 1e-4 * e0);
-  EXPECT_NEAR(dissipated, 0.5 * mass * (v_in * v_in - v_out * v_out), 1e-4 * e0);
+  EXPECT_NEAR(bounce.dissipated, 0.5 * mass * (v_in * v_in - v_out * v_out), 1e-4 * e0);
 }
 
 TEST(ForceElement, DrivenCoordinateMultiplierIsTheDriveForce) {

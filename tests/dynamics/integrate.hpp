@@ -3,6 +3,7 @@
 // (numerics/newmark.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -59,6 +60,42 @@ RunEnd integrate(const ForwardModel& model, const Eigen::VectorXd& q0, const Eig
   end.qd = s.qd;
   if constexpr (M > 0) end.lambda = s.lambda;  // (GCC warns on copying a 0-size vector)
   return end;
+}
+
+// A ball on a prismatic slide (one coordinate: its centre height) launched at `v_in` [m/s] down
+// onto a floor from height radius + 0.1 mm, run 3 ms in 1 us Newmark steps with the energy books
+// kept: kinetic + stored + dissipated (trapezoidal sum of the elements' dissipated power) against
+// the launch energy.
+struct Bounce {
+  bool left = false;         // the ball came back up past its radius
+  double v_out = 0.0;        // its speed then [m/s]
+  double worst_books = 0.0;  // largest |E + dissipated - E0| [J]
+  double e0 = 0.0;           // launch energy [J]
+  double dissipated = 0.0;   // by the elements over the whole run [J]
+};
+inline Bounce drop_on_floor(const ForwardModel& m, double radius, double v_in) {
+  Eigen::VectorXd q0(1), qd0(1);
+  q0 << radius + 1e-4;
+  qd0 << -v_in;
+  Bounce b;
+  b.e0 = energy(m, q0, qd0).total();
+  double last_power = 0.0, last_t = 0.0;
+  double& dissipated = b.dissipated;
+  const auto hook = [&](double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                        const Eigen::VectorXd&) {
+    const double power = element_books(m, q, qd, t).dissipated_power_W;
+    dissipated += 0.5 * (power + last_power) * (t - last_t);
+    last_power = power;
+    last_t = t;
+    b.worst_books = std::max(b.worst_books, std::abs(energy(m, q, qd).total() + dissipated - b.e0));
+    if (!b.left && qd[0] > 0.0 && q[0] > radius) {
+      b.left = true;
+      b.v_out = qd[0];
+    }
+  };
+  // Contact lasts about 3 (m/k)^(2/5) v^(-1/5) = 0.5 ms: 3000 steps of 1 us, 3 ms in all.
+  integrate<1, 0>(m, q0, qd0, 1e-6, 3000, -1.0, hook);
+  return b;
 }
 
 }  // namespace jointload::dynamics::testing
