@@ -67,3 +67,15 @@ outputs:
   - {column: elbow_y_N, value: F_elbow2, unit: N, frame: ground, meaning: "upper arm on forearm"}
   - {column: elbow_z_N, value: F_elbow3, unit: N, frame: ground, meaning: "upper arm on forearm"}
   - {column: elbow_torque_z_Nm, value: T_elbow3, unit: Nm, frame: ground, meaning: "upper arm on forearm"}
+
+# Forward side (model/forward_compile.hpp; `jointload kane` leaves it alone): the arm released
+# from 40 deg forward, elbow straight, swinging as a double pendulum with the hand load, by
+#   jointload simulate data/models/two_link_arm.yaml -o out/arm_swing
+joints:
+  shoulder: {type: revolute, parent: ground, child: upper_arm, axis: [0, 0, 1],
+             initial: {angle_deg: 40}}
+  elbow: {type: revolute, parent: upper_arm, child: forearm, parent_at_m: [0, -0.30, 0],
+          axis: [0, 0, 1]}
+applied_loads:
+  - {name: hand_load, force: forearm, at: hand, value_N: [0, -20, 0]}
+simulation: {integrator: newmark, dt_s: 0.001, duration_s: 2}
