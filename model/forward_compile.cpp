@@ -181,10 +181,12 @@ struct Compiler {
       s.name = name;
       s.a = point(between.at(0));
       s.b = point(between.at(1));
+      // A named reference: clang 14 cannot capture a structured binding in a lambda.
+      const YamlNode& entry = spec;
       const auto non_negative = [&](const char* key, double fallback) {
-        if (!spec.has(key)) return fallback;
-        const double v = b.number(spec.child(key));
-        if (!(v >= 0.0)) spec.child(key).fail("must be >= 0");
+        if (!entry.has(key)) return fallback;
+        const double v = b.number(entry.child(key));
+        if (!(v >= 0.0)) entry.child(key).fail("must be >= 0");
         return v;
       };
       s.law.stiffness_N_per_m = non_negative("stiffness_N_per_m", -1.0);
