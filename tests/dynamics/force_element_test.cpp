@@ -161,13 +161,7 @@ TEST(ForceElement, HuntCrossleySphereBouncesWithTheAnalyticRestitution) {
   const double mass = 0.05, radius = 0.01, k = 2.1e7, v_in = 0.5, target = 0.7;
   const double alpha = forces::hunt_crossley_alpha_for_restitution(target, v_in);
   ForwardModel m;
-  const BodyId ball = m.add_body("ball", mass, Matrix3::Identity() * 2e-6);
-  Joint j;
-  j.name = "slide";
-  j.kind = JointKind::Prismatic;
-  j.child = ball;
-  j.axis = Vector3::UnitY();
-  m.add_joint(j);
+  const BodyId ball = testing::add_ball_on_vertical_slide(m, mass);
   forces::SphereSurface sphere{Vector3::Zero(), radius, forces::Side::kSolid};
   forces::PlaneSurface floor{Vector3::Zero(), Vector3::UnitY()};
   m.add_force_element(

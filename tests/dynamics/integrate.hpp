@@ -62,6 +62,19 @@ RunEnd integrate(const ForwardModel& model, const Eigen::VectorXd& q0, const Eig
   return end;
 }
 
+// The model drop_on_floor runs: a ball of `mass` on a vertical prismatic slide from ground (its one
+// coordinate is the centre height); the caller adds the contact with the floor.
+inline BodyId add_ball_on_vertical_slide(ForwardModel& m, double mass) {
+  const BodyId ball = m.add_body("ball", mass, Matrix3::Identity() * 2e-6);
+  Joint j;
+  j.name = "slide";
+  j.kind = JointKind::Prismatic;
+  j.child = ball;
+  j.axis = Vector3::UnitY();
+  m.add_joint(j);
+  return ball;
+}
+
 // A ball on a prismatic slide (one coordinate: its centre height) launched at `v_in` [m/s] down
 // onto a floor from height radius + 0.1 mm, run 3 ms in 1 us Newmark steps with the energy books
 // kept: kinetic + stored + dissipated (trapezoidal sum of the elements' dissipated power) against

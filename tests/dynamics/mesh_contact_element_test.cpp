@@ -146,13 +146,7 @@ TEST(MeshContactElement, IcosphereDroppedOnAPlaneBouncesWithTheAnalyticRestituti
   const auto mesh = std::make_shared<const forces::MeshCollisionModel>(
       forces::make_mesh(vertices, sphere.triangles, "turned icosphere"));
   ForwardModel m;
-  const BodyId ball = m.add_body("ball", mass, Matrix3::Identity() * 2e-6);
-  Joint j;
-  j.name = "slide";
-  j.kind = JointKind::Prismatic;
-  j.child = ball;
-  j.axis = Vector3::UnitY();
-  m.add_joint(j);
+  const BodyId ball = testing::add_ball_on_vertical_slide(m, mass);
   m.add_force_element(std::make_shared<MeshContactElement>(
       "mesh ball on floor", std::vector<BodyId>{ball, kGround}, mesh,
       forces::PlaneSurface{Vector3::Zero(), Vector3::UnitY()},
